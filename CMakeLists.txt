@@ -23,6 +23,9 @@ endif()
 
 if(RTGEN_BUILD_FIRMWARE)
   add_subdirectory(target_runtime)
+  if(RTGEN_BUILD_GENERATOR)
+    add_subdirectory(hil_sim)
+  endif()
 endif()
 
 if(RTGEN_BUILD_TESTS)

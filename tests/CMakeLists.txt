@@ -50,3 +50,6 @@ endif()
 
 # Generated robot models against Orocos KDL, and cross-compiled (tests/model/).
 add_subdirectory(model)
+
+# The SIL bench: ODE cell, Cyclone DDS link, firmware processes (tests/sil/).
+add_subdirectory(sil)

@@ -166,6 +166,12 @@ TickReport MachineCore::end_tick(bool reacted) noexcept {
   return report;
 }
 
+void MachineCore::emergency_stop() noexcept {
+  if (mode_ == MachineMode::kRunning) {
+    stop_application(MachineMode::kAborted);
+  }
+}
+
 void MachineCore::stop_application(MachineMode mode) noexcept {
   execs_.kill_all(environment_);  // each kill releases its resource: every resource holds
   mode_ = mode;

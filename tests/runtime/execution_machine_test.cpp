@@ -311,6 +311,21 @@ TEST(ExecutionMachine, StopRequestIsAnInputEvent) {
   EXPECT_FALSE(b.tick().reacted);
 }
 
+TEST(ExecutionMachine, EmergencyStopKillsEveryRunningExecAtOnce) {
+  FixtureBench b(EventPolicy::kEventDriven);
+  ASSERT_TRUE(b.start());  // MoveA runs and never reaches AtA
+  for (int i = 0; i < 5; ++i) b.tick();
+  const rtgen_rt::ExecSlot& move = b.machine.execs().slot(rtgen_rt::index_of(Exec::MoveA));
+  ASSERT_EQ(move.status, rtgen_rt::ExecStatus::kRunning);
+  b.machine.emergency_stop();  // no reaction needed: the machine stops between ticks
+  EXPECT_EQ(b.machine.mode(), MachineMode::kAborted);
+  EXPECT_EQ(move.status, rtgen_rt::ExecStatus::kIdle);
+  EXPECT_EQ(move.kills, 1U);
+  EXPECT_FALSE(b.tick().reacted);  // stopped: resources hold, the automaton no longer reacts
+  b.machine.emergency_stop();      // a second call changes nothing
+  EXPECT_EQ(move.kills, 1U);
+}
+
 TEST(ExecutionMachine, LateAndLongTicksAreOverrunsAndTheOverrunConditionReachesThePlan) {
   FixtureBench b;
   nominal(b);

@@ -102,6 +102,11 @@ class MachineCore {
 
   /// The operator's STOP: present at the next reaction.
   void request_stop() noexcept { stop_requested_ = true; }
+  /// Stops the application at once, without the plan's STOP dialogue (a lost
+  /// field bus, a hardware watchdog): every running exec is killed, every
+  /// resource holds, the mode becomes kAborted. Nothing happens before start()
+  /// or after the application stopped.
+  void emergency_stop() noexcept;
   /// Clears the overrun flag (and the overrun condition).
   void acknowledge_overrun() noexcept { overruns_.acknowledge(); }
 

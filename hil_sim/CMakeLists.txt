@@ -1,0 +1,70 @@
+# hil_sim: the software-in-the-loop bench (docs/sil.md). The ODE cell model
+# (cell/), the Cyclone DDS link (link/, types from idl/rtgen_sil.idl), the
+# firmware process built per application from the generated sources on
+# target_runtime with the DDS HAL (firmware/), and the cell process that runs
+# the cell against it, injects faults and writes the event log (runner/).
+find_package(CycloneDDS 0.10 REQUIRED)
+
+set(RTGEN_SIL_DDS_CONFIG ${CMAKE_CURRENT_SOURCE_DIR}/config/cyclonedds-loopback.xml
+    CACHE INTERNAL "Cyclone DDS configuration of the SIL processes")
+
+# The link: generated C types and the C++ wrapper.
+idlc_generate(TARGET rtgen_sil_types FILES ${CMAKE_CURRENT_SOURCE_DIR}/idl/rtgen_sil.idl)
+add_library(rtgen_sil_link STATIC link/src/dds_link.cpp)
+target_include_directories(rtgen_sil_link PUBLIC link/include)
+target_link_libraries(rtgen_sil_link PUBLIC rtgen_sil_types CycloneDDS::ddsc)
+target_compile_features(rtgen_sil_link PUBLIC cxx_std_20)
+target_compile_options(rtgen_sil_link PRIVATE ${RTGEN_GENERATOR_WARNINGS})
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cell/CMakeLists.txt)
+  add_subdirectory(cell)
+endif()
+
+# rtgen_sil_firmware(NAME <app> PLAN <plan.tf> TASKS <tasks.yaml> ROBOTS <robot>...)
+#
+# Generates the application with `rtgen build --control` at build time (paths
+# relative to the source folder) and builds the firmware process
+# rtgen_sil_firmware_<app>: the generated sources compiled with the embedded
+# flags into rtgen_sil_app_<app>, and firmware_main.cpp on top.
+function(rtgen_sil_firmware)
+  cmake_parse_arguments(ARG "" "NAME;PLAN;TASKS" "ROBOTS" ${ARGN})
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/generated/${ARG_NAME})
+  set(sources ${out}/${ARG_NAME}_automaton.cpp ${out}/${ARG_NAME}_control.cpp)
+  set(robot_yamls)
+  foreach(robot ${ARG_ROBOTS})
+    list(APPEND sources ${out}/${robot}_model.cpp)
+    list(APPEND robot_yamls ${PROJECT_SOURCE_DIR}/plans/robots/${robot}.yaml)
+  endforeach()
+  add_custom_command(
+    OUTPUT ${sources} ${out}/${ARG_NAME}_application.hpp
+    COMMAND $<TARGET_FILE:rtgen> build ${ARG_PLAN} --tasks ${ARG_TASKS} --control --name ${ARG_NAME} -o ${out}
+    DEPENDS rtgen ${PROJECT_SOURCE_DIR}/${ARG_PLAN} ${PROJECT_SOURCE_DIR}/${ARG_TASKS} ${robot_yamls}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    COMMENT "rtgen build --control ${ARG_PLAN}"
+    VERBATIM)
+  add_library(rtgen_sil_app_${ARG_NAME} STATIC ${sources})
+  target_include_directories(rtgen_sil_app_${ARG_NAME} PUBLIC ${out})
+  target_link_libraries(rtgen_sil_app_${ARG_NAME} PUBLIC rtgen_rt)
+  set_target_properties(rtgen_sil_app_${ARG_NAME} PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+  target_compile_options(rtgen_sil_app_${ARG_NAME} PRIVATE ${RTGEN_EMBEDDED_FLAGS} -O2)
+
+  set(config_dir ${CMAKE_CURRENT_BINARY_DIR}/firmware_config/${ARG_NAME})
+  file(WRITE ${config_dir}/sil_app_config.hpp.in
+       "// Written by hil_sim/CMakeLists.txt: the application this firmware runs.\n"
+       "#pragma once\n#include \"${ARG_NAME}_application.hpp\"\n"
+       "namespace sil_app {\nusing namespace rtgen_app_${ARG_NAME};\n"
+       "inline constexpr const char* kApplicationName = \"${ARG_NAME}\";\n}\n")
+  configure_file(${config_dir}/sil_app_config.hpp.in ${config_dir}/sil_app_config.hpp COPYONLY)
+  add_executable(rtgen_sil_firmware_${ARG_NAME} firmware/firmware_main.cpp)
+  target_include_directories(rtgen_sil_firmware_${ARG_NAME} PRIVATE firmware/include ${config_dir})
+  target_link_libraries(rtgen_sil_firmware_${ARG_NAME} PRIVATE rtgen_sil_app_${ARG_NAME} rtgen_sil_link)
+  target_compile_definitions(rtgen_sil_firmware_${ARG_NAME} PRIVATE RTGEN_SIL_DDS_CONFIG="${RTGEN_SIL_DDS_CONFIG}")
+  target_compile_options(rtgen_sil_firmware_${ARG_NAME} PRIVATE ${RTGEN_GENERATOR_WARNINGS})
+endfunction()
+
+rtgen_sil_firmware(NAME cell43_par PLAN plans/cell43/par.tf TASKS plans/cell43/tasks.yaml ROBOTS puma560)
+rtgen_sil_firmware(NAME cell43_cascade PLAN plans/cell43/cascade.tf TASKS plans/cell43/tasks.yaml ROBOTS puma560)
+
+if(TARGET rtgen_sil_cell)
+  add_subdirectory(runner)
+endif()
