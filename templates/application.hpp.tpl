@@ -4,7 +4,8 @@
 // every exec instance and configure_application(), which sets up an
 // ExecutionMachine for it: every resource (HAL id = position in the spec's
 // resources:), every cheap sensor binding (sensor id = position of the sensor
-// name among the conditions' sensor: fields; value > 0.5 is true), every exec
+// name among the conditions' sensor: fields, then the tasks' force_sensor:
+// fields; value > 0.5 is true), every exec
 // bound to its own activity object (instances of one procedure share a class,
 // not an object) and its scheduler rows.
 #ifndef {{GUARD}}

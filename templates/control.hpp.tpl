@@ -14,6 +14,7 @@
 
 #include "rtgen_rt/activity.hpp"
 #include "rtgen_rt/activity_context.hpp"
+#include "rtgen_rt/control/contour_following.hpp"
 #include "rtgen_rt/control/gradient_control.hpp"
 #include "rtgen_rt/control/joint_tracking_task.hpp"
 #include "rtgen_rt/control/joint_vector.hpp"
@@ -67,6 +68,39 @@ class OneTickActivity final : public rtgen_rt::Activity {
  private:
   rtgen_rt::SensorId sensor_;
   rtgen_rt::ConditionIndex condition_;
+  Hook hook_ = nullptr;
+  std::uint32_t starts_ = 0U;
+};
+
+/// The force channels 0-2 of a force/torque sensor (N, base frame: the force the
+/// environment exerts on the tool, as the HAL's calibration gives it, report
+/// RE.SE.FI.RO). `force` keeps its value when the read fails, the sample has
+/// fewer than 3 channels or a value is not finite; returns whether it was refreshed.
+bool read_force(rtgen_rt::ActivityContext& context, rtgen_rt::SensorId sensor,
+                rtgen_rt::control::Vec3& force) noexcept;
+
+/// The sensor procedure of an expensive condition whose sensor is a force sensor
+/// bound by a task (`force_sensor:`): contact detection. Each step reads the force
+/// and publishes the fresh sample |f| > threshold (N); it reports its termination
+/// after a true sample (the waiting has its value), or at once without condition.
+/// start() calls the user hook (set_hook) if any.
+class ForceContactActivity final : public rtgen_rt::Activity {
+ public:
+  using Hook = void (*)(rtgen_rt::ActivityContext& context);
+  ForceContactActivity(rtgen_rt::SensorId sensor, rtgen_rt::ConditionIndex condition, double threshold) noexcept
+      : sensor_(sensor), condition_(condition), threshold_(threshold) {}
+  void set_hook(Hook hook) noexcept { hook_ = hook; }
+  void start(rtgen_rt::ActivityContext& context) override;
+  rtgen_rt::StepResult step(std::uint16_t part, rtgen_rt::ActivityContext& context) override;
+  void kill(rtgen_rt::ActivityContext& context) override;
+  /// Starts since construction (for tests and diagnostics).
+  std::uint32_t starts() const noexcept { return starts_; }
+
+ private:
+  rtgen_rt::SensorId sensor_;
+  rtgen_rt::ConditionIndex condition_;
+  double threshold_;
+  rtgen_rt::control::Vec3 force_{};
   Hook hook_ = nullptr;
   std::uint32_t starts_ = 0U;
 };

@@ -141,6 +141,52 @@ add_test(NAME runtime.cross_compile_cortex_m7_control
                  "-DOUT=${CMAKE_CURRENT_BINARY_DIR}/cortex_m7_control" -P ${CMAKE_CURRENT_SOURCE_DIR}/cross_compile.cmake)
 set_tests_properties(runtime.cross_compile_cortex_m7_control PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 
+# The contour following application of §4.5 (plans/contour45/contour.tf, report
+# App. D) generated with --control in the same way, run closed loop on the KDL
+# PUMA 560 pressing on a spring-damper plane (control_codegen/contour45_control_app_test.cpp),
+# and cross-compiled for Cortex-M7.
+set(contour_out ${RTGEN_RT_GENERATED}/contour45_control)
+set(contour_sources ${contour_out}/contour45_contour_automaton.cpp ${contour_out}/contour45_contour_control.cpp
+    ${contour_out}/puma560_model.cpp)
+add_custom_command(
+  OUTPUT ${contour_sources} ${contour_out}/contour45_contour_automaton.hpp ${contour_out}/contour45_contour_control.hpp
+         ${contour_out}/contour45_contour_application.hpp ${contour_out}/puma560_model.hpp
+  COMMAND $<TARGET_FILE:rtgen> build plans/contour45/contour.tf --tasks plans/contour45/tasks.yaml --control
+          -o ${contour_out}
+  DEPENDS rtgen ${PROJECT_SOURCE_DIR}/plans/contour45/contour.tf ${PROJECT_SOURCE_DIR}/plans/contour45/tasks.yaml
+          ${PROJECT_SOURCE_DIR}/plans/robots/puma560.yaml
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  COMMENT "rtgen build --control plans/contour45/contour.tf"
+  VERBATIM)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/contour45_control_glue.cpp
+     "#include \"contour45_contour_application.hpp\"\nrtgen_rt::ConfigError contour45_contour_configure(rtgen_app_contour45_contour::Machine& machine, rtgen_app_contour45_contour::Application& app) noexcept {\n  return rtgen_app_contour45_contour::configure_application(machine, app);\n}\n")
+add_library(rtgen_rt_app_contour45_control STATIC ${contour_sources} ${CMAKE_CURRENT_BINARY_DIR}/contour45_control_glue.cpp)
+target_include_directories(rtgen_rt_app_contour45_control PUBLIC ${contour_out})
+target_link_libraries(rtgen_rt_app_contour45_control PUBLIC rtgen_rt)
+set_target_properties(rtgen_rt_app_contour45_control PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+target_compile_options(rtgen_rt_app_contour45_control PRIVATE ${RTGEN_EMBEDDED_FLAGS})
+
+# Own executable: cell43's and contour45's puma560_model define the same functions.
+add_executable(rtgen_runtime_contour_codegen_tests control_codegen/contour45_control_app_test.cpp)
+target_include_directories(rtgen_runtime_contour_codegen_tests PRIVATE control ${PROJECT_SOURCE_DIR}/tests/model
+                           ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(rtgen_runtime_contour_codegen_tests PRIVATE rtgen_rt_app_contour45_control rtgen_core
+                      ${orocos_kdl_LIBRARIES} Eigen3::Eigen GTest::gtest_main)
+target_compile_options(rtgen_runtime_contour_codegen_tests PRIVATE ${RTGEN_GENERATOR_WARNINGS})
+target_compile_definitions(rtgen_runtime_contour_codegen_tests PRIVATE RTGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(rtgen_runtime_contour_codegen_tests TEST_PREFIX runtime. DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 600)
+
+set(contour_cross_sources ${RTGEN_RT_SOURCES} ${contour_sources} ${CMAKE_CURRENT_BINARY_DIR}/contour45_control_glue.cpp)
+string(REPLACE ";" "|" contour_cross_sources "${contour_cross_sources}")
+add_test(NAME runtime.cross_compile_cortex_m7_contour
+         COMMAND ${CMAKE_COMMAND} "-DCXX=${RTGEN_ARM_CXX}" "-DSIZE=${RTGEN_ARM_SIZE}" "-DNM=${RTGEN_ARM_NM}"
+                 "-DSOURCES=${contour_cross_sources}" "-DINCLUDES=${RTGEN_RT_INCLUDE_DIR}|${contour_out}"
+                 "-DFLAGS=${cross_flags}"
+                 "-DMAIN=${CMAKE_CURRENT_SOURCE_DIR}/control_codegen/cortex_m7_contour_main.cpp"
+                 "-DOUT=${CMAKE_CURRENT_BINARY_DIR}/cortex_m7_contour" -P ${CMAKE_CURRENT_SOURCE_DIR}/cross_compile.cmake)
+set_tests_properties(runtime.cross_compile_cortex_m7_contour PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+
 # Every other control variant (fixtures/control_kinds.*: reference model, CONT.GRA,
 # no post-condition, every manipulator monitor, a fixture): generated and compiled
 # with the embedded flags (a compile check; part of the default build).

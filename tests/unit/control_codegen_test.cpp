@@ -1,8 +1,8 @@
 //===- control_codegen_test.cpp - rtgen build --control ---------------------===//
 //
-// The files --control adds (docs/control-codegen.md), that they are deterministic,
-// that a build without --control is unchanged by it, and the located error on an
-// unsupported control kind (contour45: contour_following).
+// The files --control adds (docs/control-codegen.md), that they are deterministic
+// and that a build without --control is unchanged by it. contour_following:
+// control_codegen_contour_test.cpp.
 //
 //===----------------------------------------------------------------------===//
 #include <gtest/gtest.h>
@@ -83,23 +83,6 @@ TEST(ControlCodegen, BuildWithoutControlIsUnchanged) {
   for (const std::string& name : names_in(plain)) {
     EXPECT_EQ(testing::read_text(plain + "/" + name), testing::read_text(with + "/" + name)) << name;
   }
-}
-
-TEST(ControlCodegen, ContourFollowingIsALocatedError) {
-  const std::string dir = scratch("contour");
-  const testing::CliRun run = testing::run_cli(
-      {"build", plan("contour45/contour.tf"), "--tasks", plan("contour45/tasks.yaml"), "--control", "-o", dir});
-  EXPECT_EQ(run.status, kExitInputErrors);
-  EXPECT_NE(run.err.find("contour45/tasks.yaml:64:9: error: control kind 'contour_following' is not supported yet "
-                         "[unsupported-control]"),
-            std::string::npos)
-      << run.err;
-  EXPECT_TRUE(names_in(dir).empty());
-  // Without --control the same inputs build.
-  EXPECT_EQ(testing::run_cli({"build", plan("contour45/contour.tf"), "--tasks", plan("contour45/tasks.yaml"), "-o",
-                              scratch("contour_plain")})
-                .status,
-            kExitOk);
 }
 
 }  // namespace

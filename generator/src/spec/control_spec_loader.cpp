@@ -6,11 +6,19 @@
 // fits the resource and robot is checked by validate_task_model().
 //
 //===----------------------------------------------------------------------===//
+#include <cmath>
+
 #include "rtgen/spec/spec_enums.hpp"
 #include "rtgen/spec/task_spec_loader.hpp"
 
 namespace rtgen {
 namespace {
+
+// Every key of a task function, whatever its kind (only_keys checks the kind's own).
+const std::initializer_list<std::string_view> kTaskFunctionKeys = {
+    "kind",      "goal",          "pose",      "alpha",       "cost",      "force",
+    "velocity",  "normal_gain",   "direction", "normal_filter", "min_force", "normal_gate",
+    "stiffness", "force_integral", "beta",     "orientation", "speed",     "action"};
 
 class ControlSpecLoader {
 public:
@@ -18,7 +26,7 @@ public:
 
   std::optional<ControlSpec> run(const YAML::Node& node) {
     const std::string what = "the control of task '" + task_ + "'";
-    if (!reader_.check_map(node, what, {"period", "task_function", "trajectory", "law", "monitors"},
+    if (!reader_.check_map(node, what, {"period", "force_sensor", "task_function", "trajectory", "law", "monitors"},
                            {"task_function"})) {
       return std::nullopt;
     }
@@ -30,7 +38,20 @@ public:
         control.period = static_cast<std::uint32_t>(period);
       }
     }
+    if (node["force_sensor"] && reader_.read_name(node["force_sensor"], "the force sensor", control.force_sensor)) {
+      control.force_sensor_range = reader_.range_of(node["force_sensor"]);
+    }
     if (node["task_function"]) read_task_function(node["task_function"], control.task_function);
+    if (control.task_function.kind == TaskFunctionKind::ContourFollowing && node["task_function"]) {
+      if (!node["force_sensor"]) {
+        reader_.error(node, what + " (contour_following) has no 'force_sensor' (required: the law reads the contact "
+                      "force)", "missing-key");
+      }
+      if (node["trajectory"]) {
+        reader_.error(node["trajectory"],
+                      "'trajectory' does not apply to a contour_following task (eqs. 23-25 make x_d)", "unknown-key");
+      }
+    }
     if (node["trajectory"]) control.trajectory = read_trajectory(node["trajectory"]);
     if (node["law"]) control.law = read_law(node["law"], control.period);
     if (node["monitors"]) read_monitors(node["monitors"], control.monitors);
@@ -47,10 +68,7 @@ private:
 
   void read_task_function(const YAML::Node& node, TaskFunctionSpec& out) {
     const std::string what = "the task function of task '" + task_ + "'";
-    if (!reader_.check_map(node, what,
-                           {"kind", "goal", "pose", "alpha", "cost", "force", "velocity", "normal_gain",
-                            "speed", "action"},
-                           {"kind"})) {
+    if (!reader_.check_map(node, what, kTaskFunctionKeys, {"kind"})) {
       return;
     }
     out.range = reader_.range_of(node);
@@ -78,10 +96,7 @@ private:
         }
         break;
       case TaskFunctionKind::ContourFollowing:
-        only_keys(node, what, {"force", "velocity", "normal_gain"}, {"force", "velocity"});
-        read_number_key(node, "force", "the contact force 'force' (N)", out.force, true);
-        read_number_key(node, "velocity", "the tangential speed 'velocity' (m/s)", out.velocity, true);
-        read_number_key(node, "normal_gain", "'normal_gain'", out.normal_gain, true);
+        read_contour(node, what, out);
         break;
       case TaskFunctionKind::Conveyor:
         only_keys(node, what, {"speed"}, {"speed"});
@@ -99,6 +114,72 @@ private:
     }
   }
 
+  // contour_following (report App. D, docs/control-codegen.md): f_d, v_d, the
+  // travel direction, the force-loop and normal-estimator parameters, the attitude.
+  void read_contour(const YAML::Node& node, const std::string& what, TaskFunctionSpec& out) {
+    only_keys(node, what,
+              {"force", "velocity", "direction", "normal_gain", "normal_filter", "min_force", "normal_gate",
+               "stiffness", "force_integral", "beta", "orientation"},
+              {"force", "velocity", "direction"});
+    read_number_key(node, "force", "the contact force 'force' (N)", out.force, true);
+    read_number_key(node, "velocity", "the tangential speed 'velocity' (m/s)", out.velocity, true);
+    read_number_key(node, "normal_gain", "'normal_gain'", out.normal_gain, true);
+    read_number_key(node, "normal_filter", "the normal filter time constant 'normal_filter' (s)", out.normal_filter,
+                    true);
+    read_number_key(node, "min_force", "the contact force threshold 'min_force' (N)", out.min_force, true);
+    read_number_key(node, "normal_gate", "the normal gate ratio 'normal_gate'", out.normal_gate, true);
+    read_number_key(node, "stiffness", "the contact stiffness estimate 'stiffness' (N/m)", out.stiffness, true);
+    read_number_key(node, "force_integral", "the force integral gain 'force_integral' (1/s)", out.force_integral,
+                    false);
+    read_number_key(node, "beta", "'beta' (eq. 25)", out.beta, false);
+    if (node["force_integral"] && out.force_integral < 0.0) {
+      reader_.error(node["force_integral"], "'force_integral' must not be negative", "range");
+    }
+    if (node["beta"] && !(out.beta >= 0.0 && out.beta < 1.0)) {
+      reader_.error(node["beta"], "'beta' must be in [0, 1)", "range");
+    }
+    if (node["normal_gate"] && !(out.normal_gate < 1.0)) {
+      reader_.error(node["normal_gate"], "'normal_gate' must be below 1 (a ratio |<v, f>| / (|v| |f|))", "range");
+    }
+    if (node["direction"]) read_direction(node["direction"], out.direction);
+    if (node["orientation"]) read_orientation(node["orientation"], out);
+  }
+
+  // direction: [x, y, z], base frame, not zero; stored normalised.
+  void read_direction(const YAML::Node& node, double (&out)[3]) {
+    std::vector<double> d;
+    if (!reader_.read_numbers(node, "the travel direction 'direction' (x, y, z)", 3, d)) return;
+    const double n = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    if (!(n > 1e-9)) {
+      reader_.error(node, "the travel direction 'direction' must not be zero", "range");
+      return;
+    }
+    for (std::size_t i = 0; i < 3; ++i) out[i] = d[i] / n;
+  }
+
+  // orientation: hold (the attitude measured at start) | [ux, uy, uz, theta].
+  void read_orientation(const YAML::Node& node, TaskFunctionSpec& out) {
+    if (node.IsScalar()) {
+      std::size_t index = 0;
+      if (reader_.read_enum(node, "orientation", {"hold"}, index)) out.hold_orientation = true;
+      return;
+    }
+    std::vector<double> r;
+    if (!reader_.read_numbers(node, "the orientation (axis x, y, z, angle) or 'hold'", 4, r)) return;
+    if (!unit_axis(node, r)) return;
+    out.hold_orientation = false;
+    for (std::size_t i = 0; i < 4; ++i) out.orientation[i] = r[i];
+  }
+
+  bool unit_axis(const YAML::Node& node, const std::vector<double>& rotation) {
+    const double norm2 = rotation[0] * rotation[0] + rotation[1] * rotation[1] + rotation[2] * rotation[2];
+    if (norm2 < 0.999 * 0.999 || norm2 > 1.001 * 1.001) {
+      reader_.error(node, "the rotation axis must be a unit vector", "range");
+      return false;
+    }
+    return true;
+  }
+
   // Each task-function kind takes its own keys among those check_map allowed.
   void only_keys(const YAML::Node& node, const std::string& what, std::initializer_list<std::string_view> own,
                  std::initializer_list<std::string_view> required) {
@@ -107,8 +188,10 @@ private:
       const std::string key = entry.first.Scalar();
       if (key == "kind") continue;
       bool allowed = false;
+      bool known = false;  // an unknown key is check_map's error already
       for (std::string_view name : own) allowed = allowed || name == key;
-      if (!allowed) {
+      for (std::string_view name : kTaskFunctionKeys) known = known || name == key;
+      if (!allowed && known) {
         reader_.error(entry.first, "'" + key + "' does not apply to a " + kind + " task function", "unknown-key");
       }
     }
@@ -135,12 +218,7 @@ private:
     std::vector<double> rotation;
     bool ok = node["position"] && reader_.read_numbers(node["position"], "the position (x, y, z in m)", 3, position);
     ok = node["rotation"] && reader_.read_numbers(node["rotation"], "the rotation (axis x, y, z, angle)", 4, rotation) && ok;
-    if (!ok) return std::nullopt;
-    const double norm2 = rotation[0] * rotation[0] + rotation[1] * rotation[1] + rotation[2] * rotation[2];
-    if (norm2 < 0.999 * 0.999 || norm2 > 1.001 * 1.001) {
-      reader_.error(node["rotation"], "the rotation axis must be a unit vector", "range");
-      return std::nullopt;
-    }
+    if (!ok || !unit_axis(node["rotation"], rotation)) return std::nullopt;
     for (int i = 0; i < 3; ++i) pose.position[i] = position[static_cast<std::size_t>(i)];
     for (int i = 0; i < 4; ++i) pose.rotation[i] = rotation[static_cast<std::size_t>(i)];
     return pose;

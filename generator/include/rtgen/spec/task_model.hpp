@@ -98,7 +98,16 @@ struct TaskFunctionSpec {
   bool joint_limit_cost = false;
   double force = 0.0;           ///< contour following f_d (N), gripper force (N)
   double velocity = 0.0;        ///< contour following tangential speed (m/s)
-  double normal_gain = 1.0;     ///< contour following normal-estimation gain
+  double normal_gain = 1.0;     ///< contour following: gain of the force row of e1 (eq. 11), times 1/stiffness
+  double direction[3] = {0.0, 0.0, 0.0};  ///< contour following: travel direction (base frame, unit)
+  double normal_filter = 0.1;   ///< contour following: low-pass time constant of the normal estimate (s)
+  double min_force = 1.0;       ///< contour following: |f - f_T| below this: no contact, normal held (N)
+  double normal_gate = 0.15;    ///< contour following: normal held while |<v, f>| > gate |v| |f|
+  double stiffness = 5000.0;    ///< contour following: lambda of eq. 13, the contact stiffness estimate (N/m)
+  double force_integral = 10.0; ///< contour following: integral gain of the force loop (1/s)
+  double beta = 1.0e-4;         ///< contour following: eq. 25 relaxation of x_d towards x
+  bool hold_orientation = true; ///< contour following: hold the attitude measured at start
+  double orientation[4] = {0.0, 0.0, 1.0, 0.0};  ///< contour following: held attitude (unit axis, angle) if not
   double speed = 0.0;           ///< conveyor (m/s)
   std::string action;           ///< gripper open/close, fixture lock/unlock
   SourceRange range;
@@ -126,6 +135,8 @@ struct LawSpec {
 
 struct ControlSpec {
   std::uint32_t period = 1;  ///< base ticks
+  std::string force_sensor;  ///< optional wrist force/torque sensor (channels 0-2: force, N, base frame)
+  SourceRange force_sensor_range;
   TaskFunctionSpec task_function;
   std::optional<TrajectorySpec> trajectory;
   std::optional<LawSpec> law;

@@ -32,6 +32,7 @@ tasks:
     observers:
       - { condition: R1ForceHigh, type: 3 }
     control:
+      force_sensor: R1_force        # the wrist force sensor, for the force_threshold monitor
       task_function:
         kind: se3_tracking
         pose: { position: [0.50, 0.00, 0.05], rotation: [1, 0, 0, 3.141592653589793] }
@@ -60,11 +61,17 @@ tasks:
     procedure: CONT_NEW_R1_contour
     control:
       period: 1                     # force control: the fast rate
+      force_sensor: R1_force        # sensor S_1: f, base frame (RE.SE.FI.RO R1.force)
       task_function:                # TF.RT.WS.SPE R1.Contour, equations (11)-(30)
         kind: contour_following
         force: 10.0                 # f_d, N
         velocity: 0.02              # v_d, m/s
-        normal_gain: 1.0
+        direction: [0, 1, 0]        # contouring direction (base frame), projected on the contact plane
+        normal_gain: 1.0            # force row of e1: normal_gain (f_n - f_d) / stiffness
+        stiffness: 5000.0           # lambda of eq. 13, N/m (estimate)
+        normal_filter: 0.1          # s, low-pass of N_c (eqs. 17-19)
+        min_force: 1.0              # N: no contact below, N_c held; also CONTACT_DETECTION's threshold
+        orientation: hold           # the attitude at the contact point (replaces eqs. 26-30)
       law:                          # CONT.NEW R1.contour, equation (31)
         kind: newton
         k: 1.0
