@@ -20,6 +20,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <map>
 #include <memory>
 #include <string>
@@ -149,6 +150,7 @@ class SilRun {
       if (link_dead_) return "link_lost";
       if (stopped_at_s_ >= 0.0 && t - stopped_at_s_ >= kStopGraceS) return "stopped";
       if (t >= options_.max_sim_s) return "timeout";
+      if (bad_fault_) return "bad_fault";
     }
   }
 
@@ -319,7 +321,12 @@ class SilRun {
     for (Fault& fault : faults_) {
       if (fault.applied || t + 1e-9 < fault.at_s) continue;
       fault.applied = true;
-      inject(fault, t);
+      try {
+        inject(fault, t);
+      } catch (const std::exception& e) {  // a fault naming what the cell lacks
+        std::fprintf(stderr, "rtgen_sil_cell: error: --fault '%s': %s\n", fault.text.c_str(), e.what());
+        bad_fault_ = true;
+      }
     }
   }
 
@@ -372,7 +379,8 @@ class SilRun {
     std::string parts = "[";
     for (const PartStatus& part : cell_.parts()) {
       parts += (parts.size() > 1U ? "," : "") + std::string("{\"part\":") + json_string(part.id) +
-               ",\"where\":" + json_string(part.location) + "}";
+               ",\"where\":" + json_string(part.location) + ",\"position\":[" + json_number(part.position[0], 4) +
+               "," + json_number(part.position[1], 4) + "," + json_number(part.position[2], 4) + "]}";
     }
     log_.write(k, t, "cell", "parts", {{"parts", parts + "]"}});
     log_.write(k, t, "runner", "run_end", {{"reason", json_string(reason)}, {"ticks", std::to_string(k)},
@@ -382,6 +390,7 @@ class SilRun {
     over.run_control = rtgen_sil_kRunOver;
     link_.write_state(over);
     print_summary(reason, t);
+    if (reason == "bad_fault") return 1;
     return reason == "timeout" ? 4 : 0;
   }
 
@@ -413,7 +422,7 @@ class SilRun {
   double cut_until_s_ = -1.0, delay_until_s_ = -1.0, delay_us_ = 0.0;
   double stopped_at_s_ = -1.0, next_progress_s_ = 5.0;
   int parts_goal_ = 0, stored_ = 0, errors_ = 0;
-  bool link_dead_ = false, paced_ = false;
+  bool link_dead_ = false, paced_ = false, bad_fault_ = false;
 };
 
 }  // namespace

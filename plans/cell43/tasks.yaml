@@ -47,14 +47,23 @@ conditions:
   RBinserted:       { kind: computed }
   RBtrackingError:  { kind: computed }
   RBforceHigh:      { kind: computed }
+  # raised by watchdogs: a task that takes far longer than it should means a
+  # missing part or a sensor that does not see what happened (stuck)
+  BeltATimeout:     { kind: computed }
+  RAgripTimeout:    { kind: computed }
+  RBgripTimeout:    { kind: computed }
 
 tasks:
   # ---- BeltA ------------------------------------------------------------------
   BeltAcontrol:                     # move the belt ahead until a part reaches its end
     resource: BeltA
     post: [ NOT BeltAFree ]
+    observers:
+      - { condition: BeltATimeout, type: 3 }     # no part for 8 s: stop, the operator looks
     control:
       task_function: { kind: conveyor, speed: 0.1 }
+      monitors:
+        - { kind: watchdog, max_time: 8.0, raises: BeltATimeout }
 
   # ---- RobotA -----------------------------------------------------------------
   RAgripOnBeltA:                    # RT.RA.Grasping
@@ -63,6 +72,7 @@ tasks:
     post: [ RAholding ]
     observers:
       - { condition: RAtrackingError, type: 3 }
+      - { condition: RAgripTimeout, type: 3 }    # the gripper never saw the part
     control:
       task_function:
         kind: redundant
@@ -81,6 +91,7 @@ tasks:
         model_period: 1
       monitors:
         - { kind: tracking_error, max: 0.05, raises: RAtrackingError }
+        - { kind: watchdog, max_time: 5.0, raises: RAgripTimeout }
 
   RAmoveToLH:                       # RT.RA.Motion2
     resource: RobotA
@@ -167,6 +178,7 @@ tasks:
     post: [ RBholding ]
     observers:
       - { condition: RBtrackingError, type: 3 }
+      - { condition: RBgripTimeout, type: 3 }    # the part is not where the LeftHand holds it
     control:
       task_function:
         kind: redundant
@@ -185,6 +197,7 @@ tasks:
         model_period: 1
       monitors:
         - { kind: tracking_error, max: 0.05, raises: RBtrackingError }
+        - { kind: watchdog, max_time: 5.0, raises: RBgripTimeout }
 
   RBmoveToInsertPlace:              # RT.RB.Motion2
     resource: RobotB

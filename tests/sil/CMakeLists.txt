@@ -18,3 +18,19 @@ foreach(part cell tools)
     add_subdirectory(${part})
   endif()
 endforeach()
+
+# End-to-end scenarios (tests/sil/sil_scenario.py): firmware + cell processes
+# through hil_sim/runner/sil_run.sh, each on its own DDS domain.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND AND TARGET rtgen_sil_cell_process)
+  set(domain 50)
+  foreach(scenario par_3parts cascade_3parts lockstep_identical link_delay link_cut sensor_stuck part_missing
+                   joint_push obstacle)
+    add_test(NAME sil.scenario.${scenario}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sil_scenario.py ${scenario}
+                     --build ${PROJECT_BINARY_DIR} --domain ${domain}
+                     --out ${CMAKE_CURRENT_BINARY_DIR}/scenarios/${scenario})
+    set_tests_properties(sil.scenario.${scenario} PROPERTIES TIMEOUT 600)
+    math(EXPR domain "${domain} + 1")
+  endforeach()
+endif()

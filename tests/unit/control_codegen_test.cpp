@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <set>
+#include <sstream>
 
 #include "rtgen/driver/driver.hpp"
 #include "test_support.hpp"
@@ -25,6 +26,16 @@ std::string scratch(const std::string& name) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir.string();
+}
+
+/// The 1-based line of the first line of `file` (under the source folder) that starts with `start`.
+int line_of(const std::string& file, const std::string& start) {
+  std::istringstream text(testing::read_text(testing::source_dir() + "/" + file));
+  std::string line;
+  for (int number = 1; std::getline(text, line); ++number) {
+    if (line.rfind(start, 0) == 0) return number;
+  }
+  return 0;
 }
 
 std::set<std::string> names_in(const std::string& dir) {
@@ -51,7 +62,9 @@ TEST(ControlCodegen, WritesModelControlAndGlueFiles) {
   const std::string glue = testing::read_text(dir + "/cell43_par_application.hpp");
   // One class per robot-task with control, traceable to the spec.
   EXPECT_NE(hpp.find("class RAmoveToLHControl final : public rtgen_rt::Activity"), std::string::npos);
-  EXPECT_NE(hpp.find("plans/cell43/tasks.yaml:85:3"), std::string::npos);
+  EXPECT_NE(hpp.find("plans/cell43/tasks.yaml:" + std::to_string(line_of("plans/cell43/tasks.yaml", "  RAmoveToLH:")) +
+                     ":3"),
+            std::string::npos);
   EXPECT_NE(hpp.find("NewtonGains<6U>::from_report(1.0, 1.0"), std::string::npos);
   // Monitors publish their computed conditions.
   EXPECT_NE(cpp.find("context.publish(rtgen_rt::index_of(Condition::RAatLH), (goal_norm < 0.001)"),

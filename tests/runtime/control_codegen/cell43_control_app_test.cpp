@@ -11,7 +11,8 @@
 // has been commanded open. Checked: the laws start and are killed as the
 // automaton says (RAgripOnBeltA -> RAmoveToLH -> RAputOnLH -> RAmoveToBeltA, the
 // monitors' target_reached raising the post-conditions RAatLH and RAatBeltA),
-// every torque command is finite, the application never aborts.
+// every torque command is finite; then RAgripOnBeltA starts again, no part comes
+// and its watchdog stops the application 5 s later (type-3 observer).
 //
 //===----------------------------------------------------------------------===//
 #include <gtest/gtest.h>
@@ -77,11 +78,15 @@ TEST(GeneratedControl, Cell43ArmsRunTheirTasksInOrder) {
   const rtgen_rt::ResourceId arm_ids[2] = {app::kResourceRobotA, app::kResourceRobotB};
   long grasp_seen = -1, gripper_opened = -1, move_lh_killed = -1, put_started = -1, move_belt_killed = -1;
   const double dt = 1.0e-3;
-  for (long k = 0; k < 14000; ++k) {
+  long aborted_at = -1;
+  for (long k = 0; k < 20000; ++k) {
     for (unsigned a = 0; a < 2; ++a) arms[a].write(hal.joints(arm_ids[a]));
     hal.set_time(static_cast<rtgen_rt::Nanoseconds>(k) * config.base_period_ns);
     const rtgen_rt::TickReport report = machine.tick();
-    ASSERT_EQ(report.mode, rtgen_rt::MachineMode::kRunning) << "tick " << k;
+    if (report.mode != rtgen_rt::MachineMode::kRunning) {
+      aborted_at = k;
+      break;
+    }
     for (unsigned a = 0; a < 2; ++a) {
       const rtgen_rt::ActuatorCommand& cmd = hal.command(arm_ids[a]);
       Vec6 tau{};
@@ -113,7 +118,6 @@ TEST(GeneratedControl, Cell43ArmsRunTheirTasksInOrder) {
               move_belt_killed);
   // RAgripOnBeltA started in the boot instant, ran until its post-condition
   // (and again once the cycle is over: WHENEVER(NOT BeltAFree, ...) repeats).
-  EXPECT_GE(application.RAgripOnBeltA.starts(), 1U);
   ASSERT_GE(grasp_seen, 1000) << "the grasp approach never reached its goal";
   EXPECT_GE(application.RAgripOnBeltA.kills(), 1U);
   // RAmoveToLH: started after the grasp, killed when its monitor raised RAatLH.
@@ -130,6 +134,13 @@ TEST(GeneratedControl, Cell43ArmsRunTheirTasksInOrder) {
   EXPECT_EQ(application.BeltAcontrol.starts(), 0U);
   // The handler stub never ran.
   EXPECT_EQ(application.RBinsertionBackoff.starts(), 0U);
+  // The cycle starts again with RAgripOnBeltA, but no part comes: its watchdog
+  // (5 s) raises RAgripTimeout, and that type-3 observer stops the application.
+  EXPECT_EQ(application.RAgripOnBeltA.starts(), 2U);
+  ASSERT_GT(aborted_at, 0) << "the grip watchdog never stopped the application";
+  EXPECT_NEAR(static_cast<double>(aborted_at - move_belt_killed), 5000.0, 3.0);
+  EXPECT_EQ(machine.mode(), rtgen_rt::MachineMode::kAborted);
+  EXPECT_TRUE(machine.automaton_state().value[rtgen_rt::index_of(app::Condition::RAgripTimeout)]);
 }
 
 }  // namespace

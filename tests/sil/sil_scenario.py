@@ -1,0 +1,200 @@
+#!/usr/bin/env python3
+"""SIL scenarios for CTest: real firmware and cell processes on real Cyclone DDS.
+
+    sil_scenario.py SCENARIO --build BUILD_DIR --domain N --out DIR
+
+Each scenario runs hil_sim/runner/sil_run.sh (firmware + cell processes on DDS
+domain N, loopback) one or more times and asserts on the JSONL event logs what
+issue 5 asks: parts delivered and the section 4.3.1 property for the PAR and
+CASCADE plans, identical logs for two lock-step runs, and for every fault that it
+was detected, handled as the plan says (observer types, the drives' watchdog)
+and that no part was lost. Exit status 0 when every assertion holds; the
+failures are printed one per line.
+"""
+import argparse
+import os
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.normpath(os.path.join(HERE, '..', '..'))
+sys.path.insert(0, os.path.join(ROOT, 'hil_sim', 'tools'))
+import sil_log  # noqa: E402
+
+LAYOUT = os.path.join(ROOT, 'hil_sim', 'cells', 'cell43.yaml')
+PLACES = {'BeltA', 'RobotA', 'RobotB', 'LeftHand', 'stored', 'removed'}
+DRIVE_TIMEOUT_TICKS = 5
+
+
+class Failures:
+    def __init__(self):
+        self.messages = []
+
+    def check(self, ok, message):
+        if not ok:
+            self.messages.append(message)
+        return ok
+
+
+def run(args, app, name, cell_args, failures, expect_status=0):
+    log = os.path.join(args.out, name + '.jsonl')
+    command = ['bash', os.path.join(ROOT, 'hil_sim', 'runner', 'sil_run.sh'), args.build, app, LAYOUT,
+               str(args.domain), '--log', log, '--quiet'] + cell_args
+    print('$ ' + ' '.join(command), flush=True)
+    status = subprocess.call(command, cwd=ROOT)
+    failures.check(status == expect_status, '%s: exit status %d, expected %d' % (name, status, expect_status))
+    return sil_log.read_log(log), log
+
+
+def records(log, src, ev):
+    return [r for r in log if r['src'] == src and r['ev'] == ev]
+
+
+def run_end(log):
+    ends = records(log, 'runner', 'run_end')
+    return ends[-1] if ends else {}
+
+
+def final_parts(log):
+    parts = records(log, 'cell', 'parts')
+    return parts[-1]['parts'] if parts else []
+
+
+def check_nothing_lost(log, failures, name):
+    spawned = {r['part'] for r in records(log, 'cell', 'part_spawned')}
+    where = {p['part']: p['where'] for p in final_parts(log)}
+    failures.check(spawned and set(where) == spawned, '%s: parts at the end %s, spawned %s' % (
+        name, sorted(where), sorted(spawned)))
+    for part, place in sorted(where.items()):
+        failures.check(place in PLACES, '%s: %s ended on %s' % (name, part, place))
+
+
+def check_plan_properties(log, failures, name, parts):
+    for result in (sil_log.check_put_before_grip(log), sil_log.check_no_overlap_per_resource(log),
+                   sil_log.check_parts_accounted(log, parts)):
+        failures.check(result.ok, '%s: %s: %s' % (name, result.name, '; '.join(result.problems)))
+
+
+def condition_raised(log, condition):
+    return [r for r in records(log, 'firmware', 'cond') if r['name'] == condition and r['value']]
+
+
+def check_stopped_by(log, failures, name, condition, before_s=None):
+    """The plan's type-3 observer on `condition` stopped the application."""
+    raised = condition_raised(log, condition)
+    if not failures.check(raised, '%s: %s was never raised' % (name, condition)):
+        return
+    aborted = [r for r in records(log, 'firmware', 'mode') if r['mode'] == 'aborted']
+    failures.check(aborted and aborted[0]['t'] >= raised[0]['t'],
+                   '%s: the application did not abort after %s' % (name, condition))
+    failures.check(any('ERROR' in r['what'] for r in records(log, 'firmware', 'error')),
+                   '%s: no ERROR from the automaton' % name)
+    failures.check(run_end(log).get('reason') == 'stopped', '%s: run ended by %s' % (name, run_end(log).get('reason')))
+    if before_s is not None:
+        failures.check(raised[0]['t'] <= before_s, '%s: %s raised at %.3f s, later than %.3f s' % (
+            name, condition, raised[0]['t'], before_s))
+    # Nothing starts after the stop.
+    if aborted:
+        late = [r for r in records(log, 'firmware', 'start') if r['t'] > aborted[0]['t']]
+        failures.check(not late, '%s: tasks started after the stop: %s' % (name, late[:3]))
+
+
+def scenario_parts(args, failures, app):
+    log, _ = run(args, app, app + '_3parts', ['--parts', '3', '--max-sim-s', '90'], failures)
+    failures.check(run_end(log).get('reason') == 'parts_delivered', '%s: run ended by %s' % (
+        app, run_end(log).get('reason')))
+    failures.check(not records(log, 'firmware', 'error'), '%s: firmware errors %s' % (
+        app, records(log, 'firmware', 'error')))
+    check_plan_properties(log, failures, app, 3)
+    check_nothing_lost(log, failures, app)
+
+
+def scenario_identical(args, failures):
+    _, first = run(args, 'cell43_par', 'lockstep_a', ['--parts', '1'], failures)
+    _, second = run(args, 'cell43_par', 'lockstep_b', ['--parts', '1'], failures)
+    with open(first, 'rb') as a, open(second, 'rb') as b:
+        failures.check(a.read() == b.read(), 'two lock-step runs gave different logs (%s, %s)' % (first, second))
+
+
+def without_fault_records(path):
+    with open(path, encoding='utf-8') as f:
+        return [line for line in f if '"ev":"fault"' not in line]
+
+
+def scenario_link_delay(args, failures):
+    _, base = run(args, 'cell43_par', 'delay_baseline', ['--parts', '1'], failures)
+    _, delayed = run(args, 'cell43_par', 'delay_300us', ['--parts', '1', '--fault', 'link_delay@2:4:300'], failures)
+    failures.check(without_fault_records(base) == without_fault_records(delayed),
+                   'a 300 us link delay changed the lock-step run')
+
+
+def scenario_link_cut(args, failures):
+    cut_at = 5.0
+    log, _ = run(args, 'cell43_par', 'link_cut', ['--parts', '3', '--fault', 'link_cut@%g:1.5' % cut_at], failures)
+    brakes = [r for r in records(log, 'cell', 'brakes') if 'last_command_tick' in r]
+    cut_tick = int(round(cut_at * 1000))
+    failures.check({r['resource'] for r in brakes} == {'RobotA', 'RobotB', 'RAgripper', 'BeltA'},
+                   'link_cut: brakes on %s' % sorted({r['resource'] for r in brakes}))
+    for r in brakes:
+        failures.check(r['tick'] - cut_tick <= DRIVE_TIMEOUT_TICKS + 1,
+                       'link_cut: %s braked at tick %d, cut at %d' % (r['resource'], r['tick'], cut_tick))
+    lost = [r for r in records(log, 'firmware', 'error') if r['what'] == 'link_lost']
+    failures.check(lost, 'link_cut: the firmware did not report the lost link')
+    failures.check(any(r['mode'] == 'aborted' for r in records(log, 'firmware', 'mode')),
+                   'link_cut: the firmware did not stop the application')
+    failures.check(run_end(log).get('reason') == 'stopped', 'link_cut: run ended by %s' % run_end(log).get('reason'))
+    after = [r for r in records(log, 'firmware', 'start') if r['t'] > cut_at]
+    failures.check(not after, 'link_cut: tasks started after the cut: %s' % after[:3])
+    check_nothing_lost(log, failures, 'link_cut')
+
+
+def scenario_fault_stops(args, failures, name, faults, condition, before_s=None):
+    fault_args = []
+    for fault in faults:
+        fault_args += ['--fault', fault]
+    log, _ = run(args, 'cell43_par', name, ['--parts', '3'] + fault_args, failures)
+    check_stopped_by(log, failures, name, condition, before_s)
+    check_nothing_lost(log, failures, name)
+    return log
+
+
+SCENARIOS = {
+    'par_3parts': lambda a, f: scenario_parts(a, f, 'cell43_par'),
+    'cascade_3parts': lambda a, f: scenario_parts(a, f, 'cell43_cascade'),
+    'lockstep_identical': scenario_identical,
+    'link_delay': scenario_link_delay,
+    'link_cut': scenario_link_cut,
+    # RobotA's proximity sensor stuck at "empty": the grip never ends; its watchdog (5 s).
+    'sensor_stuck': lambda a, f: scenario_fault_stops(a, f, 'sensor_stuck', ['sensor_stuck@1:RA_prox=0'],
+                                                       'RAgripTimeout'),
+    # The last two parts missing from the belt: BeltAcontrol's watchdog (8 s).
+    'part_missing': lambda a, f: scenario_fault_stops(a, f, 'part_missing', ['part_missing@0:part3', 'part_missing@0:part4'],
+                                                       'BeltATimeout'),
+    # RobotB's shoulder driven into its limit by an external torque beyond its drive's
+    # (186 N m) while it moves: the tracking-error observer.
+    'joint_push': lambda a, f: scenario_fault_stops(a, f, 'joint_push', ['joint_push@7:RobotB:2:-400:1.0'],
+                                                     'RBtrackingError', 8.0),
+    # A box in the path of RobotA's forearm towards the LeftHand.
+    'obstacle': lambda a, f: scenario_fault_stops(a, f, 'obstacle', ['obstacle@2:0.35,0.0,0.85,0.12,0.12,0.12'],
+                                                   'RAtrackingError'),
+}
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument('scenario', choices=sorted(SCENARIOS))
+    parser.add_argument('--build', required=True)
+    parser.add_argument('--domain', type=int, required=True)
+    parser.add_argument('--out', required=True)
+    args = parser.parse_args()
+    os.makedirs(args.out, exist_ok=True)
+    failures = Failures()
+    SCENARIOS[args.scenario](args, failures)
+    for message in failures.messages:
+        print('FAIL: ' + message)
+    print('%s: %s' % (args.scenario, 'ok' if not failures.messages else '%d failures' % len(failures.messages)))
+    return 0 if not failures.messages else 1
+
+
+if __name__ == '__main__':
+    sys.exit(main())
