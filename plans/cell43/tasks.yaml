@@ -59,11 +59,11 @@ tasks:
     resource: BeltA
     post: [ NOT BeltAFree ]
     observers:
-      - { condition: BeltATimeout, type: 3 }     # no part for 8 s: stop, the operator looks
+      - { condition: BeltATimeout, type: 3 }     # no part for 20 s: stop, the operator looks
     control:
       task_function: { kind: conveyor, speed: 0.1 }
       monitors:
-        - { kind: watchdog, max_time: 8.0, raises: BeltATimeout }
+        - { kind: watchdog, max_time: 20.0, raises: BeltATimeout }
 
   # ---- RobotA -----------------------------------------------------------------
   RAgripOnBeltA:                    # RT.RA.Grasping

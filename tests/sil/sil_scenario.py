@@ -100,13 +100,23 @@ def check_stopped_by(log, failures, name, condition, before_s=None):
 
 
 def scenario_parts(args, failures, app):
-    log, _ = run(args, app, app + '_3parts', ['--parts', '3', '--max-sim-s', '90'], failures)
+    log, path = run(args, app, app + '_3parts', ['--parts', '3', '--max-sim-s', '90'], failures)
     failures.check(run_end(log).get('reason') == 'parts_delivered', '%s: run ended by %s' % (
         app, run_end(log).get('reason')))
     failures.check(not records(log, 'firmware', 'error'), '%s: firmware errors %s' % (
         app, records(log, 'firmware', 'error')))
     check_plan_properties(log, failures, app, 3)
     check_nothing_lost(log, failures, app)
+    return path
+
+
+def scenario_par_and_cascade(args, failures):
+    """Both plans deliver; and since their automata behave alike, so do the runs."""
+    par = scenario_parts(args, failures, 'cell43_par')
+    cascade = scenario_parts(args, failures, 'cell43_cascade')
+    with open(par, encoding='utf-8') as a, open(cascade, encoding='utf-8') as b:
+        same = a.read().replace('cell43_par', 'APP') == b.read().replace('cell43_cascade', 'APP')
+    failures.check(same, 'the PAR and CASCADE runs differ (%s, %s)' % (par, cascade))
 
 
 def scenario_identical(args, failures):
@@ -159,15 +169,14 @@ def scenario_fault_stops(args, failures, name, faults, condition, before_s=None)
 
 
 SCENARIOS = {
-    'par_3parts': lambda a, f: scenario_parts(a, f, 'cell43_par'),
-    'cascade_3parts': lambda a, f: scenario_parts(a, f, 'cell43_cascade'),
+    'par_and_cascade': scenario_par_and_cascade,
     'lockstep_identical': scenario_identical,
     'link_delay': scenario_link_delay,
     'link_cut': scenario_link_cut,
     # RobotA's proximity sensor stuck at "empty": the grip never ends; its watchdog (5 s).
     'sensor_stuck': lambda a, f: scenario_fault_stops(a, f, 'sensor_stuck', ['sensor_stuck@1:RA_prox=0'],
                                                        'RAgripTimeout'),
-    # The last two parts missing from the belt: BeltAcontrol's watchdog (8 s).
+    # The last two parts missing from the belt: BeltAcontrol's watchdog (20 s).
     'part_missing': lambda a, f: scenario_fault_stops(a, f, 'part_missing', ['part_missing@0:part3', 'part_missing@0:part4'],
                                                        'BeltATimeout'),
     # RobotB's shoulder driven into its limit by an external torque beyond its drive's

@@ -1,0 +1,215 @@
+//===- cell_model_impl.hpp - The state behind CellModel -------------*- C++ -*-===//
+//
+// One ODE world with one simple space (collision filtering by category bits):
+//   parts      collide with belts, fixtures, the floor, obstacles and each other;
+//   arm links  collide with obstacles only (no self-collision, none with parts:
+//              a gripper reaches into a part, and the arms never meet in the cell);
+//   belts, belt end stops, fixtures, the floor and obstacles are static geoms.
+// The member functions are spread over cell_model_impl.cpp (construction, step,
+// sensors), cell_contacts.cpp (collisions), cell_parts.cpp (grasps, releases,
+// storage, where each part is) and cell_faults.cpp (fault injection).
+//
+//===----------------------------------------------------------------------===//
+#ifndef RTGEN_SIL_CELL_SRC_CELL_MODEL_IMPL_HPP_
+#define RTGEN_SIL_CELL_SRC_CELL_MODEL_IMPL_HPP_
+
+#include <array>
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <ode/ode.h>
+
+#include <Eigen/Geometry>
+
+#include "cell_spec.hpp"
+#include "ode_arm.hpp"
+#include "ode_library.hpp"
+#include "rtgen_sil/cell_model.hpp"
+
+namespace rtgen_sil::internal {
+
+enum class GeomKind { kPart, kArmLink, kBelt, kBeltStop, kFixture, kFloor, kObstacle };
+
+/// dGeomGetData of every geom points at one of these.
+struct GeomTag {
+  GeomKind kind = GeomKind::kFloor;
+  std::size_t index = 0;  ///< part, arm, belt, fixture or obstacle index
+};
+
+// Collision categories (dGeomSetCategoryBits / dGeomSetCollideBits).
+inline constexpr unsigned long kCategoryPart = 1UL << 0;
+inline constexpr unsigned long kCategoryArm = 1UL << 1;
+inline constexpr unsigned long kCategoryStatic = 1UL << 2;
+inline constexpr unsigned long kCategoryObstacle = 1UL << 3;
+
+struct ArmState {
+  std::unique_ptr<OdeArm> arm;
+  std::size_t resource = kNoIndex;
+  std::size_t held_part = kNoIndex;
+  std::size_t gripper = kNoIndex;  ///< index into grippers_
+  std::size_t place = kNoIndex;    ///< index into layout places (release_at)
+  bool was_braked = false;         ///< for the brakes events
+  std::size_t obstacle_contacts = 0;
+  std::size_t previous_contacts = 0;
+  std::size_t touched_obstacle = kNoIndex;
+};
+
+struct BeltState {
+  ConveyorLayout layout;
+  Eigen::Vector3d dir = Eigen::Vector3d::UnitX();  ///< horizontal unit, towards the discharge end
+  Eigen::Vector3d end = Eigen::Vector3d::Zero();   ///< discharge end, on the belt axis, at the surface
+  double length = 0.0;
+  dGeomID box = nullptr;
+  dGeomID stop = nullptr;
+  double speed = 0.0;   ///< surface speed (m/s)
+  double travel = 0.0;  ///< integral of the speed (m)
+};
+
+struct GripperState {
+  std::string name;
+  std::size_t arm = kNoIndex;
+  bool open = false;
+  bool commanded_open = false;  ///< the command in force is "open"
+};
+
+enum class PartState { kFree, kHeld, kStored, kRemoved };
+
+struct PartRecord {
+  std::string id;
+  dBodyID body = nullptr;
+  dGeomID geom = nullptr;
+  PartState state = PartState::kFree;
+  std::size_t arm = kNoIndex;          ///< holding arm
+  dJointID attach = nullptr;
+  std::size_t released_by = kNoIndex;  ///< arm that let it go, not re-taken until away
+  Eigen::Vector3d stored_at = Eigen::Vector3d::Zero();
+  // Supports, from this step's contacts.
+  int support_rank = 0;                ///< 0: none; higher wins (fixture > belt > floor > obstacle > part)
+  std::string support;                 ///< name of the best support this step
+  std::size_t support_part = kNoIndex; ///< when resting on another part
+  std::string location;                ///< resolved after the step ("moving" when none)
+  std::string settling;                ///< location being confirmed for part_on
+  std::uint64_t settle_steps = 0;
+  std::string reported_on;             ///< last part_on where
+  std::vector<bool> cuts_beam;         ///< per sensor (photocells only)
+  bool asleep = false;                 ///< body disabled while it rests (see cell_parts.cpp)
+  std::uint64_t still_steps = 0;
+};
+
+struct SensorState {
+  SensorLayout layout;
+  std::size_t target = kNoIndex;  ///< belt, fixture or arm index
+  dGeomID ray = nullptr;
+  double weight = 0.0;            ///< filtered (N)
+  double raw = 0.0;
+  double value = 0.0;
+  bool stuck = false;
+  double stuck_value = 0.0;
+};
+
+struct ObstacleState {
+  WorldBox box;
+  dGeomID geom = nullptr;
+};
+
+/// One contact between a part and a fixture, whose force feeds a weight sensor.
+struct FixtureContact {
+  std::size_t fixture = kNoIndex;
+  std::size_t part = kNoIndex;
+};
+
+class CellModelImpl {
+ public:
+  explicit CellModelImpl(CellSpec spec);
+  ~CellModelImpl();
+  CellModelImpl(const CellModelImpl&) = delete;
+  CellModelImpl& operator=(const CellModelImpl&) = delete;
+
+  // The public API (cell_model.cpp forwards to these after checking indices).
+  void set_command(std::size_t resource, const rtgen_rt::ActuatorCommand& command);
+  void clear_command(std::size_t resource);
+  void step();
+  void read_joints(std::size_t resource, rtgen_rt::JointState& state) const;
+  double sensor_value(std::size_t sensor) const;
+  double sensor_raw(std::size_t sensor) const { return sensors_[sensor].raw; }
+  std::vector<CellEvent> take_events();
+  std::vector<PartStatus> parts() const;
+  void stick_sensor(const std::string& name, double value);
+  void unstick_sensor(const std::string& name);
+  void remove_part(const std::string& id);
+  void add_obstacle(const WorldBox& box);
+  void push_joint(std::size_t resource, std::size_t axis, double torque, double duration_s);
+  void engage_brakes();
+  void release_brakes();
+  bool brakes_engaged(std::size_t resource) const;
+  Frame link_frame(std::size_t resource, std::size_t link) const;
+  std::array<double, 3> tool_point(std::size_t resource) const;
+  void set_joint_state(std::size_t resource, const rtgen_rt::JointState& state);
+  std::size_t obstacle_contacts(std::size_t resource) const;
+  std::uint64_t state_digest() const;
+
+  const CellSpec& spec() const { return spec_; }
+  const std::vector<std::string>& notes() const { return notes_; }
+  std::uint64_t tick() const { return tick_; }
+  double step_s() const { return spec_.layout.physics.step_s; }
+  /// The arm of a manipulator resource (throws std::invalid_argument otherwise).
+  std::size_t arm_index(std::size_t resource, const char* what) const;
+  ArmState& arm_of(std::size_t resource, const char* what);
+  const ArmState& arm_of(std::size_t resource, const char* what) const;
+
+  // cell_contacts.cpp
+  static void near_callback(void* data, dGeomID a, dGeomID b);
+  void collide_pair(dGeomID a, dGeomID b);
+  void collide_part(std::size_t part, dGeomID part_geom, dGeomID other);
+  void collide_arm(std::size_t arm, dGeomID link_geom, dGeomID obstacle);
+  void read_fixture_forces();
+
+  // cell_parts.cpp
+  void spawn_parts();
+  void release_by_grippers();
+  void update_grasps();
+  void attach(std::size_t arm, std::size_t part);
+  void detach(std::size_t part);
+  void store(std::size_t part, std::size_t place);
+  void update_part_locations();
+  void update_sleep();
+  void wake(std::size_t part);
+  void wake_parts_on(const std::string& support);
+  std::string support_name(const GeomTag& tag) const;
+
+  // cell_model_impl.cpp
+  void update_sensors();
+  void brake_events(const std::string& why);
+  void event(std::string kind, std::string part, std::string where, std::string detail);
+  GeomTag* tag(GeomKind kind, std::size_t index);
+
+  // State, shared by the implementation files.
+  OdeLibrary ode_;  // first: ODE is initialised before, closed after everything below
+  CellSpec spec_;
+  std::vector<std::string> notes_;
+  dWorldID world_ = nullptr;
+  dSpaceID space_ = nullptr;
+  dJointGroupID contacts_ = nullptr;
+  dGeomID floor_ = nullptr;
+  std::deque<GeomTag> tags_;  // stable addresses
+  std::vector<ArmState> arms_;
+  std::vector<BeltState> belts_;
+  std::vector<GripperState> grippers_;
+  std::vector<dGeomID> fixtures_;
+  std::vector<ObstacleState> obstacles_;
+  std::vector<PartRecord> parts_;
+  std::vector<SensorState> sensors_;
+  std::vector<dJointFeedback> feedback_;   // one per fixture contact, sized once
+  std::vector<FixtureContact> fixture_contacts_;
+  std::vector<double> fixture_force_;      // per fixture, this step (N)
+  std::vector<CellEvent> events_;
+  std::uint64_t tick_ = 0;
+  std::uint64_t settle_steps_ = 20;        // part_on after this many steps on the same support
+};
+
+}  // namespace rtgen_sil::internal
+
+#endif  // RTGEN_SIL_CELL_SRC_CELL_MODEL_IMPL_HPP_
