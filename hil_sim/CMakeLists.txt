@@ -64,6 +64,9 @@ endfunction()
 
 rtgen_sil_firmware(NAME cell43_par PLAN plans/cell43/par.tf TASKS plans/cell43/tasks.yaml ROBOTS puma560)
 rtgen_sil_firmware(NAME cell43_cascade PLAN plans/cell43/cascade.tf TASKS plans/cell43/tasks.yaml ROBOTS puma560)
+rtgen_sil_firmware(NAME assembly44_par PLAN plans/assembly44/par.tf TASKS plans/assembly44/tasks.yaml ROBOTS puma560)
+rtgen_sil_firmware(NAME assembly44_cascade PLAN plans/assembly44/cascade.tf TASKS plans/assembly44/tasks.yaml
+                   ROBOTS puma560)
 
 if(TARGET rtgen_sil_cell)
   add_subdirectory(runner)

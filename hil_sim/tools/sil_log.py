@@ -233,8 +233,10 @@ def errors(log):
 
 
 def faults(log):
-    """[(t, detail)] of the cell's fault_injected records."""
-    return [(r['t'], r.get('detail', '')) for r in cell(log, 'fault_injected')]
+    """[(t, detail)] of the faults: the runner's fault records (what was asked),
+    else the cell's fault_injected records."""
+    asked = [(r['t'], r.get('spec', '')) for r in runner(log, 'fault')]
+    return asked or [(r['t'], r.get('detail', '')) for r in cell(log, 'fault_injected')]
 
 
 def modes(log):
@@ -254,7 +256,7 @@ def run_info(log):
     t_start, t_end (None when the record is missing)."""
     start = (runner(log, 'run_start') or [{}])[0]
     end = (runner(log, 'run_end') or [{}])[0]
-    return {'plan': start.get('plan'), 'parts': start.get('parts'),
+    return {'plan': start.get('application', start.get('plan')), 'parts': start.get('parts'),
             'clock': start.get('clock'), 't_start': start.get('t'),
             'reason': end.get('reason'), 'ticks': end.get('ticks'),
             'wall_s': end.get('wall_s'), 't_end': end.get('t')}

@@ -39,7 +39,7 @@ LANES = (
     ('grasped', [('cell', 'part_grasped', 'diamond', (0, 140, 0))]),
     ('released', [('cell', 'part_released', 'triangle_down', (30, 80, 200))]),
     ('stored', [('cell', 'part_stored', 'square', (120, 40, 160))]),
-    ('fault', [('cell', 'fault_injected', 'cross', (230, 120, 0)),
+    ('fault', [('runner', 'fault', 'cross', (230, 120, 0)),
                ('cell', 'brakes', 'box', BLACK)]),
     ('error', [('firmware', 'error', 'triangle_up', RED)]),
 )
@@ -306,12 +306,17 @@ def draw_lanes(c, lay, log):
         draw_lane_labels(c, lay, events, lay.lane_centre(k))
 
 
+def routine(rec):
+    """The cell's own brake records at start-up and on release are no faults."""
+    return rec['ev'] == 'brakes' and rec.get('detail', '') in ('engaged (no command yet)', 'released', 'no command')
+
+
 def lane_events(lay, log, kinds):
     """[(x, record, shape, colour)] of the records of one lane, by x."""
     events = []
     for src, ev, shape, colour in kinds:
         events += [(lay.x_of(r['t']), r, shape, colour)
-                   for r in log if r['src'] == src and r['ev'] == ev]
+                   for r in log if r['src'] == src and r['ev'] == ev and not routine(r)]
     return sorted(events, key=lambda e: e[0])
 
 
