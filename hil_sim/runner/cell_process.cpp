@@ -2,14 +2,14 @@
 //
 //   rtgen_sil_cell --layout CELL.yaml --domain N [--parts N] [--log FILE]
 //                  [--clock lockstep|realtime] [--max-sim-s S] [--fault F]...
-//                  [--reply-timeout-ms T] [--quiet]
+//                  [--reply-timeout-ms T] [--drive-timeout-ms T] [--quiet]
 //
 // Runs the ODE cell of the layout against a firmware process on DDS domain N,
 // one exchange per 1 ms tick (docs/sil.md): state(k) out, command(k) in, step.
 // Lock-step: waits for command(k) before stepping. Real time: steps on the
 // wall clock and applies the newest command that arrived. The drives have a
-// watchdog: a resource with no command for kDriveTimeoutTicks gets zero
-// torque and its brakes (a controlled stop). The run ends when --parts parts
+// watchdog: a resource with no command for 5 ms (lock-step; 50 ms in real time;
+// --drive-timeout-ms) gets zero torque and its brakes (a controlled stop). The run ends when --parts parts
 // are stored, when the firmware's application stopped (after a 0.5 s grace),
 // or at --max-sim-s. Writes the JSONL log; prints progress and a summary.
 // Exit: 0 the run ended as it should (parts delivered, or stopped by the
@@ -35,7 +35,11 @@
 namespace rtgen_sil {
 namespace {
 
-constexpr std::uint64_t kDriveTimeoutTicks = 5U;   // the drives' command watchdog
+// The drives' command watchdog: in lock-step a command can only be missing when
+// the link is cut; in real time on a shared, non-real-time host a few ms of
+// scheduling jitter are normal and must not brake the cell.
+constexpr std::uint64_t kLockStepDriveTimeoutTicks = 5U;
+constexpr std::uint64_t kRealTimeDriveTimeoutTicks = 50U;
 constexpr std::uint64_t kJointSampleTicks = 10U;   // joints in the log every 10 ms
 constexpr double kStopGraceS = 0.5;                // logged after the firmware stopped
 
@@ -47,6 +51,7 @@ struct Options {
   bool real_time = false;
   double max_sim_s = 120.0;
   long reply_timeout_ms = 2000;
+  long drive_timeout_ms = -1;  // -1: by clock
   bool quiet = false;
   std::vector<Fault> faults;
 };
@@ -77,6 +82,8 @@ bool parse_options(int argc, char** argv, Options& options, std::string& error) 
       options.real_time = clock == "realtime";
     } else if (arg == "--max-sim-s") {
       options.max_sim_s = std::atof(argv[++i]);
+    } else if (arg == "--drive-timeout-ms") {
+      options.drive_timeout_ms = std::atol(argv[++i]);
     } else if (arg == "--reply-timeout-ms") {
       options.reply_timeout_ms = std::atol(argv[++i]);
     } else if (arg == "--fault") {
@@ -126,6 +133,9 @@ class SilRun {
                {{"application", json_string(names_.application)}, {"parts", std::to_string(parts_goal_)},
                 {"clock", json_string(options_.real_time ? "realtime" : "lockstep")}});
     last_command_tick_.assign(cell_.resource_count(), 0U);
+    drive_timeout_ticks_ = options_.drive_timeout_ms > 0 ? static_cast<std::uint64_t>(options_.drive_timeout_ms)
+                           : options_.real_time      ? kRealTimeDriveTimeoutTicks
+                                                     : kLockStepDriveTimeoutTicks;
     braked_.assign(cell_.resource_count(), false);
     wall_begin_ = std::chrono::steady_clock::now();
     const std::string reason = loop();
@@ -224,10 +234,10 @@ class SilRun {
     log_firmware_events(k, t, command);
   }
 
-  /// A resource without a command for kDriveTimeoutTicks: zero torque, brakes.
+  /// A resource without a command for drive_timeout_ticks_: zero torque, brakes.
   void drive_watchdog(std::uint64_t k, double t) {
     for (std::size_t r = 0; r < cell_.resource_count(); ++r) {
-      if (braked_[r] || k < last_command_tick_[r] + kDriveTimeoutTicks || k < kDriveTimeoutTicks) {
+      if (braked_[r] || k < last_command_tick_[r] + drive_timeout_ticks_ || k < drive_timeout_ticks_) {
         continue;
       }
       if (!any_braked()) {
@@ -421,6 +431,7 @@ class SilRun {
   std::string final_mode_ = "running";
   double cut_until_s_ = -1.0, delay_until_s_ = -1.0, delay_us_ = 0.0;
   double stopped_at_s_ = -1.0, next_progress_s_ = 5.0;
+  std::uint64_t drive_timeout_ticks_ = kLockStepDriveTimeoutTicks;
   int parts_goal_ = 0, stored_ = 0, errors_ = 0;
   bool link_dead_ = false, paced_ = false, bad_fault_ = false;
 };

@@ -13,6 +13,7 @@ failures are printed one per line.
 """
 import argparse
 import os
+import re
 import subprocess
 import sys
 
@@ -41,9 +42,18 @@ def run(args, app, name, cell_args, failures, expect_status=0):
     command = ['bash', os.path.join(ROOT, 'hil_sim', 'runner', 'sil_run.sh'), args.build, app, LAYOUT,
                str(args.domain), '--log', log, '--quiet'] + cell_args
     print('$ ' + ' '.join(command), flush=True)
-    status = subprocess.call(command, cwd=ROOT)
-    failures.check(status == expect_status, '%s: exit status %d, expected %d' % (name, status, expect_status))
+    done = subprocess.run(command, cwd=ROOT, stdout=subprocess.PIPE, text=True)
+    print(done.stdout, end='', flush=True)
+    failures.check(done.returncode == expect_status, '%s: exit status %d, expected %d' % (
+        name, done.returncode, expect_status))
+    run.last_stdout = done.stdout
     return sil_log.read_log(log), log
+
+
+def wall_seconds(stdout):
+    """The wall time the cell process reports in its summary line."""
+    match = re.search(r'in ([0-9.]+) s wall', stdout)
+    return float(match.group(1)) if match else None
 
 
 def records(log, src, ev):
@@ -158,6 +168,22 @@ def scenario_link_cut(args, failures):
     check_nothing_lost(log, failures, 'link_cut')
 
 
+def scenario_real_time(args, failures):
+    """The free-running clock: 6 s of the cell in about 6 s of wall time, and the
+    plan's first steps near the lock-step run's instants: in real time a command
+    takes effect a tick or more after its state, so the cell lags a little."""
+    log, _ = run(args, 'cell43_par', 'realtime', ['--clock', 'realtime', '--max-sim-s', '6'], failures,
+                 expect_status=4)
+    wall = wall_seconds(run.last_stdout)
+    failures.check(wall is not None and 5.5 <= wall <= 8.0, 'realtime: 6 s simulated took %s s wall' % wall)
+    grips = [r for r in records(log, 'firmware', 'start') if r['task'] == 'RAgripOnBeltA']
+    failures.check(grips and abs(grips[0]['t'] - 2.256) <= 0.1,
+                   'realtime: RAgripOnBeltA started at %s, lock-step at 2.256 s' % (grips[0]['t'] if grips else None))
+    failures.check(not records(log, 'firmware', 'error'), 'realtime: errors %s' % records(log, 'firmware', 'error'))
+    failures.check(not [r for r in records(log, 'cell', 'brakes') if 'last_command_tick' in r],
+                   'realtime: the drive watchdog braked')
+
+
 def scenario_fault_stops(args, failures, name, faults, condition, before_s=None):
     fault_args = []
     for fault in faults:
@@ -172,6 +198,7 @@ SCENARIOS = {
     'par_and_cascade': scenario_par_and_cascade,
     'lockstep_identical': scenario_identical,
     'link_delay': scenario_link_delay,
+    'realtime_clock': scenario_real_time,
     'link_cut': scenario_link_cut,
     # RobotA's proximity sensor stuck at "empty": the grip never ends; its watchdog (5 s).
     'sensor_stuck': lambda a, f: scenario_fault_stops(a, f, 'sensor_stuck', ['sensor_stuck@1:RA_prox=0'],
