@@ -166,6 +166,7 @@ class Firmware {
     const auto spent = std::chrono::steady_clock::now() - begin;
     const double us = std::chrono::duration<double, std::micro>(spent).count();
     max_tick_us_ = us > max_tick_us_ ? us : max_tick_us_;
+    total_tick_us_ += us;
     ++ticks_;
   }
 
@@ -189,9 +190,12 @@ class Firmware {
   }
 
   void report() const {
-    std::fprintf(stderr, "firmware: %s: %llu ticks, %llu reactions, longest tick %.1f us, mode %u\n",
+    const double mean_us = ticks_ > 0U ? total_tick_us_ / static_cast<double>(ticks_) : 0.0;
+    std::fprintf(stderr,
+                 "firmware: %s: %llu ticks, %llu reactions, tick (machine + DDS write) mean %.1f us, longest %.1f us, "
+                 "mode %u\n",
                  sil_app::kApplicationName, static_cast<unsigned long long>(ticks_),
-                 static_cast<unsigned long long>(machine_.reactions()), max_tick_us_,
+                 static_cast<unsigned long long>(machine_.reactions()), mean_us, max_tick_us_,
                  static_cast<unsigned>(machine_.mode()));
   }
 
@@ -204,6 +208,7 @@ class Firmware {
   rtgen_sil::FirmwareNames names_;
   std::uint64_t ticks_ = 0U;
   double max_tick_us_ = 0.0;
+  double total_tick_us_ = 0.0;
   bool link_lost_ = false;
   bool pending_link_error_ = false;
 };
