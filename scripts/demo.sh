@@ -2,8 +2,8 @@
 # The main job, from a fresh machine: build rtgen, check every plan of plans/
 # against its task spec, generate the automaton of each into out/<folder>_<variant>/
 # (the §4.3 cell also as an explicit automaton, .dot/.aut) and the PUMA 560 model,
-# then run a short trace of the §4.3 cell on the compiled C++. (The SIL bench of
-# issue 5 will replace the last step.)
+# then run the §4.3 cell's generated firmware in the ODE cell over Cyclone DDS
+# (scripts/sil_demo.sh: 3 parts, lock-step; summary, event log, PNG timeline).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -22,6 +22,6 @@ for plan in plans/*/*.tf; do
   "$rtgen" build "$plan" --tasks "$(dirname "$plan")/tasks.yaml" -o "$out" "${extra[@]}" || status=1
 done
 "$rtgen" model plans/robots/puma560.yaml -o out/robots || status=1
-printf 'DONE_BeltAcontrol\nVAL_BeltAFree=1\nVAL_RAatBeltA=1 DONE_RAgripOnBeltA\n\nSTOP\n' > out/cell43_trace.txt
-"$rtgen" trace plans/cell43/par.tf --tasks plans/cell43/tasks.yaml --inputs out/cell43_trace.txt --engine cpp || status=1
+echo "demo: every plan generated into out/"
+bash scripts/sil_demo.sh cell43_par --parts 3 || status=1
 exit $status

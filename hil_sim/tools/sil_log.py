@@ -227,6 +227,11 @@ def parts_stored(log):
 # ---------------------------------------------------------------------------------
 # Errors, faults, modes, run
 
+def routine_brakes(rec):
+    """The cell's own brake records at start-up and on release are no faults."""
+    return rec.get('detail', '') in ('engaged (no command yet)', 'released', 'no command')
+
+
 def errors(log):
     """[(t, what)] of the firmware error records."""
     return [(r['t'], r.get('what', '')) for r in firmware(log, 'error')]
@@ -377,7 +382,7 @@ def summarize(log, put_task='RAputOnLH', grip_task='RBgripOnLH'):
         'tasks': task_counts(log),
         'errors': [{'t': t, 'what': w} for t, w in errors(log)],
         'faults': [{'t': t, 'detail': d} for t, d in faults(log)],
-        'brakes': [r['t'] for r in cell(log, 'brakes')],
+        'brakes': [r['t'] for r in cell(log, 'brakes') if not routine_brakes(r)],
         'modes': [{'t': t, 'mode': m} for t, m in modes(log)],
         'checks': {c.name: c.problems for c in checks},
     }

@@ -24,8 +24,8 @@ def fmt_t(t):
 def run_lines(s):
     run = s['run']
     return ['run: plan=%s parts=%s clock=%s' % (run['plan'], run['parts'], run['clock']),
-            'end: reason=%s t=%s s ticks=%s wall=%s s' % (
-                run['reason'], fmt_t(run['t_end']), run['ticks'], run['wall_s'])]
+            'end: reason=%s t=%s s ticks=%s' % (run['reason'], fmt_t(run['t_end']), run['ticks'])
+            + ('' if run['wall_s'] is None else ' wall=%s s' % run['wall_s'])]
 
 
 def parts_lines(s):

@@ -306,17 +306,12 @@ def draw_lanes(c, lay, log):
         draw_lane_labels(c, lay, events, lay.lane_centre(k))
 
 
-def routine(rec):
-    """The cell's own brake records at start-up and on release are no faults."""
-    return rec['ev'] == 'brakes' and rec.get('detail', '') in ('engaged (no command yet)', 'released', 'no command')
-
-
 def lane_events(lay, log, kinds):
     """[(x, record, shape, colour)] of the records of one lane, by x."""
     events = []
     for src, ev, shape, colour in kinds:
         events += [(lay.x_of(r['t']), r, shape, colour)
-                   for r in log if r['src'] == src and r['ev'] == ev and not routine(r)]
+                   for r in log if r['src'] == src and r['ev'] == ev and not (ev == 'brakes' and sil_log.routine_brakes(r))]
     return sorted(events, key=lambda e: e[0])
 
 
