@@ -99,93 +99,68 @@ target_link_libraries(rtgen_runtime_control_alloc_test PRIVATE rtgen_rt_control_
 target_compile_options(rtgen_runtime_control_alloc_test PRIVATE ${RTGEN_GENERATOR_WARNINGS})
 gtest_discover_tests(rtgen_runtime_control_alloc_test TEST_PREFIX runtime. DISCOVERY_TIMEOUT 60)
 
-# Generated control laws (rtgen build --control, docs/control-codegen.md): the
-# cell43 application's <robot>_model, <app>_control and <app>_application files
-# made at build time by the rtgen binary, compiled with the embedded flags, run
-# closed loop on the KDL PUMA 560 plant; also cross-compiled for Cortex-M7.
-set(ctl_out ${RTGEN_RT_GENERATED}/cell43_control)
-set(ctl_sources ${ctl_out}/cell43_par_automaton.cpp ${ctl_out}/cell43_par_control.cpp ${ctl_out}/puma560_model.cpp)
-add_custom_command(
-  OUTPUT ${ctl_sources} ${ctl_out}/cell43_par_automaton.hpp ${ctl_out}/cell43_par_control.hpp
-         ${ctl_out}/cell43_par_application.hpp ${ctl_out}/puma560_model.hpp
-  COMMAND $<TARGET_FILE:rtgen> build plans/cell43/par.tf --tasks plans/cell43/tasks.yaml --control -o ${ctl_out}
-  DEPENDS rtgen ${PROJECT_SOURCE_DIR}/plans/cell43/par.tf ${PROJECT_SOURCE_DIR}/plans/cell43/tasks.yaml
-          ${PROJECT_SOURCE_DIR}/plans/robots/puma560.yaml
-  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-  COMMENT "rtgen build --control plans/cell43/par.tf"
-  VERBATIM)
-# The application header instantiated once with the embedded flags.
-file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/cell43_control_glue.cpp
-     "#include \"cell43_par_application.hpp\"\nrtgen_rt::ConfigError cell43_par_configure(rtgen_app_cell43_par::Machine& machine, rtgen_app_cell43_par::Application& app) noexcept {\n  return rtgen_app_cell43_par::configure_application(machine, app);\n}\n")
-add_library(rtgen_rt_app_cell43_control STATIC ${ctl_sources} ${CMAKE_CURRENT_BINARY_DIR}/cell43_control_glue.cpp)
-target_include_directories(rtgen_rt_app_cell43_control PUBLIC ${ctl_out})
-target_link_libraries(rtgen_rt_app_cell43_control PUBLIC rtgen_rt)
-set_target_properties(rtgen_rt_app_cell43_control PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
-target_compile_options(rtgen_rt_app_cell43_control PRIVATE ${RTGEN_EMBEDDED_FLAGS})
+# rtgen_control_app(TARGET <t> NAME <app> PLAN <plan> TASKS <tasks> TEST <test.cpp>)
+#
+# A generated control application under test (rtgen build --control,
+# docs/control-codegen.md): the <robot>_model, <app>_control and
+# <app>_application files made at build time by the rtgen binary into
+# <generated>/<t>_control, the application header instantiated once with the
+# embedded flags into library rtgen_rt_app_<t>_control, the closed-loop test
+# executable rtgen_runtime_<t>_codegen_tests (own executable per application:
+# their puma560_model files define the same functions), and
+# runtime.cross_compile_cortex_m7_<t>: the same sources linked for Cortex-M7 by
+# control_codegen/cortex_m7_app_main.cpp.
+function(rtgen_control_app)
+  cmake_parse_arguments(ARG "" "TARGET;NAME;PLAN;TASKS;TEST" "" ${ARGN})
+  set(out ${RTGEN_RT_GENERATED}/${ARG_TARGET}_control)
+  set(sources ${out}/${ARG_NAME}_automaton.cpp ${out}/${ARG_NAME}_control.cpp ${out}/puma560_model.cpp)
+  add_custom_command(
+    OUTPUT ${sources} ${out}/${ARG_NAME}_automaton.hpp ${out}/${ARG_NAME}_control.hpp
+           ${out}/${ARG_NAME}_application.hpp ${out}/puma560_model.hpp
+    COMMAND $<TARGET_FILE:rtgen> build ${ARG_PLAN} --tasks ${ARG_TASKS} --control -o ${out}
+    DEPENDS rtgen ${PROJECT_SOURCE_DIR}/${ARG_PLAN} ${PROJECT_SOURCE_DIR}/${ARG_TASKS}
+            ${PROJECT_SOURCE_DIR}/plans/robots/puma560.yaml
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    COMMENT "rtgen build --control ${ARG_PLAN}"
+    VERBATIM)
+  set(glue ${CMAKE_CURRENT_BINARY_DIR}/${ARG_TARGET}_control_glue.cpp)
+  file(WRITE ${glue}
+       "#include \"${ARG_NAME}_application.hpp\"\nrtgen_rt::ConfigError ${ARG_NAME}_configure(rtgen_app_${ARG_NAME}::Machine& machine, rtgen_app_${ARG_NAME}::Application& app) noexcept {\n  return rtgen_app_${ARG_NAME}::configure_application(machine, app);\n}\n")
+  # The application the Cortex-M7 main links.
+  file(WRITE ${out}/app_under_test.hpp
+       "#pragma once\n#include \"${ARG_NAME}_application.hpp\"\nnamespace app_under_test = rtgen_app_${ARG_NAME};\n")
+  set(library rtgen_rt_app_${ARG_TARGET}_control)
+  add_library(${library} STATIC ${sources} ${glue})
+  target_include_directories(${library} PUBLIC ${out})
+  target_link_libraries(${library} PUBLIC rtgen_rt)
+  set_target_properties(${library} PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+  target_compile_options(${library} PRIVATE ${RTGEN_EMBEDDED_FLAGS})
 
-add_executable(rtgen_runtime_control_codegen_tests control_codegen/cell43_control_app_test.cpp)
-target_include_directories(rtgen_runtime_control_codegen_tests PRIVATE control ${PROJECT_SOURCE_DIR}/tests/model
-                           ${orocos_kdl_INCLUDE_DIRS})
-target_link_libraries(rtgen_runtime_control_codegen_tests PRIVATE rtgen_rt_app_cell43_control rtgen_core
-                      ${orocos_kdl_LIBRARIES} Eigen3::Eigen GTest::gtest_main)
-target_compile_options(rtgen_runtime_control_codegen_tests PRIVATE ${RTGEN_GENERATOR_WARNINGS})
-target_compile_definitions(rtgen_runtime_control_codegen_tests PRIVATE RTGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(rtgen_runtime_control_codegen_tests TEST_PREFIX runtime. DISCOVERY_TIMEOUT 60)
+  set(test rtgen_runtime_${ARG_TARGET}_codegen_tests)
+  add_executable(${test} ${ARG_TEST})
+  target_include_directories(${test} PRIVATE control ${PROJECT_SOURCE_DIR}/tests/model ${orocos_kdl_INCLUDE_DIRS})
+  target_link_libraries(${test} PRIVATE ${library} rtgen_core ${orocos_kdl_LIBRARIES} Eigen3::Eigen GTest::gtest_main)
+  target_compile_options(${test} PRIVATE ${RTGEN_GENERATOR_WARNINGS})
+  target_compile_definitions(${test} PRIVATE RTGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${test} TEST_PREFIX runtime. DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
-set(ctl_cross_sources ${RTGEN_RT_SOURCES} ${ctl_sources} ${CMAKE_CURRENT_BINARY_DIR}/cell43_control_glue.cpp)
-string(REPLACE ";" "|" ctl_cross_sources "${ctl_cross_sources}")
-add_test(NAME runtime.cross_compile_cortex_m7_control
-         COMMAND ${CMAKE_COMMAND} "-DCXX=${RTGEN_ARM_CXX}" "-DSIZE=${RTGEN_ARM_SIZE}" "-DNM=${RTGEN_ARM_NM}"
-                 "-DSOURCES=${ctl_cross_sources}" "-DINCLUDES=${RTGEN_RT_INCLUDE_DIR}|${ctl_out}" "-DFLAGS=${cross_flags}"
-                 "-DMAIN=${CMAKE_CURRENT_SOURCE_DIR}/control_codegen/cortex_m7_control_main.cpp"
-                 "-DOUT=${CMAKE_CURRENT_BINARY_DIR}/cortex_m7_control" -P ${CMAKE_CURRENT_SOURCE_DIR}/cross_compile.cmake)
-set_tests_properties(runtime.cross_compile_cortex_m7_control PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+  set(cross_sources ${RTGEN_RT_SOURCES} ${sources} ${glue})
+  string(REPLACE ";" "|" cross_sources "${cross_sources}")
+  add_test(NAME runtime.cross_compile_cortex_m7_${ARG_TARGET}
+           COMMAND ${CMAKE_COMMAND} "-DCXX=${RTGEN_ARM_CXX}" "-DSIZE=${RTGEN_ARM_SIZE}" "-DNM=${RTGEN_ARM_NM}"
+                   "-DSOURCES=${cross_sources}" "-DINCLUDES=${RTGEN_RT_INCLUDE_DIR}|${out}" "-DFLAGS=${cross_flags}"
+                   "-DMAIN=${CMAKE_CURRENT_SOURCE_DIR}/control_codegen/cortex_m7_app_main.cpp"
+                   "-DOUT=${CMAKE_CURRENT_BINARY_DIR}/cortex_m7_${ARG_TARGET}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cross_compile.cmake)
+  set_tests_properties(runtime.cross_compile_cortex_m7_${ARG_TARGET} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+endfunction()
 
-# The contour following application of §4.5 (plans/contour45/contour.tf, report
-# App. D) generated with --control in the same way, run closed loop on the KDL
-# PUMA 560 pressing on a spring-damper plane (control_codegen/contour45_control_app_test.cpp),
-# and cross-compiled for Cortex-M7.
-set(contour_out ${RTGEN_RT_GENERATED}/contour45_control)
-set(contour_sources ${contour_out}/contour45_contour_automaton.cpp ${contour_out}/contour45_contour_control.cpp
-    ${contour_out}/puma560_model.cpp)
-add_custom_command(
-  OUTPUT ${contour_sources} ${contour_out}/contour45_contour_automaton.hpp ${contour_out}/contour45_contour_control.hpp
-         ${contour_out}/contour45_contour_application.hpp ${contour_out}/puma560_model.hpp
-  COMMAND $<TARGET_FILE:rtgen> build plans/contour45/contour.tf --tasks plans/contour45/tasks.yaml --control
-          -o ${contour_out}
-  DEPENDS rtgen ${PROJECT_SOURCE_DIR}/plans/contour45/contour.tf ${PROJECT_SOURCE_DIR}/plans/contour45/tasks.yaml
-          ${PROJECT_SOURCE_DIR}/plans/robots/puma560.yaml
-  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-  COMMENT "rtgen build --control plans/contour45/contour.tf"
-  VERBATIM)
-file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/contour45_control_glue.cpp
-     "#include \"contour45_contour_application.hpp\"\nrtgen_rt::ConfigError contour45_contour_configure(rtgen_app_contour45_contour::Machine& machine, rtgen_app_contour45_contour::Application& app) noexcept {\n  return rtgen_app_contour45_contour::configure_application(machine, app);\n}\n")
-add_library(rtgen_rt_app_contour45_control STATIC ${contour_sources} ${CMAKE_CURRENT_BINARY_DIR}/contour45_control_glue.cpp)
-target_include_directories(rtgen_rt_app_contour45_control PUBLIC ${contour_out})
-target_link_libraries(rtgen_rt_app_contour45_control PUBLIC rtgen_rt)
-set_target_properties(rtgen_rt_app_contour45_control PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
-target_compile_options(rtgen_rt_app_contour45_control PRIVATE ${RTGEN_EMBEDDED_FLAGS})
-
-# Own executable: cell43's and contour45's puma560_model define the same functions.
-add_executable(rtgen_runtime_contour_codegen_tests control_codegen/contour45_control_app_test.cpp)
-target_include_directories(rtgen_runtime_contour_codegen_tests PRIVATE control ${PROJECT_SOURCE_DIR}/tests/model
-                           ${orocos_kdl_INCLUDE_DIRS})
-target_link_libraries(rtgen_runtime_contour_codegen_tests PRIVATE rtgen_rt_app_contour45_control rtgen_core
-                      ${orocos_kdl_LIBRARIES} Eigen3::Eigen GTest::gtest_main)
-target_compile_options(rtgen_runtime_contour_codegen_tests PRIVATE ${RTGEN_GENERATOR_WARNINGS})
-target_compile_definitions(rtgen_runtime_contour_codegen_tests PRIVATE RTGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(rtgen_runtime_contour_codegen_tests TEST_PREFIX runtime. DISCOVERY_TIMEOUT 60
-                     PROPERTIES TIMEOUT 600)
-
-set(contour_cross_sources ${RTGEN_RT_SOURCES} ${contour_sources} ${CMAKE_CURRENT_BINARY_DIR}/contour45_control_glue.cpp)
-string(REPLACE ";" "|" contour_cross_sources "${contour_cross_sources}")
-add_test(NAME runtime.cross_compile_cortex_m7_contour
-         COMMAND ${CMAKE_COMMAND} "-DCXX=${RTGEN_ARM_CXX}" "-DSIZE=${RTGEN_ARM_SIZE}" "-DNM=${RTGEN_ARM_NM}"
-                 "-DSOURCES=${contour_cross_sources}" "-DINCLUDES=${RTGEN_RT_INCLUDE_DIR}|${contour_out}"
-                 "-DFLAGS=${cross_flags}"
-                 "-DMAIN=${CMAKE_CURRENT_SOURCE_DIR}/control_codegen/cortex_m7_contour_main.cpp"
-                 "-DOUT=${CMAKE_CURRENT_BINARY_DIR}/cortex_m7_contour" -P ${CMAKE_CURRENT_SOURCE_DIR}/cross_compile.cmake)
-set_tests_properties(runtime.cross_compile_cortex_m7_contour PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+# The cell43 application, closed loop on two KDL PUMA 560 plants.
+rtgen_control_app(TARGET cell43 NAME cell43_par PLAN plans/cell43/par.tf TASKS plans/cell43/tasks.yaml
+                  TEST control_codegen/cell43_control_app_test.cpp)
+# The contour following application of §4.5 (report App. D), closed loop on the
+# KDL PUMA 560 pressing on a spring-damper plane.
+rtgen_control_app(TARGET contour45 NAME contour45_contour PLAN plans/contour45/contour.tf
+                  TASKS plans/contour45/tasks.yaml TEST control_codegen/contour45_control_app_test.cpp)
 
 # Every other control variant (fixtures/control_kinds.*: reference model, CONT.GRA,
 # no post-condition, every manipulator monitor, a fixture): generated and compiled

@@ -56,7 +56,7 @@ endforeach()
 message("undefined symbols (none may be heap, exception or RTTI support):\n${undefined}")
 
 # The complete image: no allocator may be linked in.
-set(image ${OUT}/cell43_firmware.elf)
+set(image ${OUT}/image.elf)
 execute_process(COMMAND ${CXX} ${target_flags} ${flags} ${include_flags} --specs=nosys.specs --specs=nano.specs
                         -Wl,--gc-sections ${MAIN} ${objects} -o ${image}
                 RESULT_VARIABLE rc ERROR_VARIABLE err)
