@@ -99,6 +99,8 @@ TEST(SilFirmware, LockStepExchangeEventsAndLinkLoss) {
   std::string error;
   auto link = rtgen_sil::DdsLink::open(kDomain, rtgen_sil::Role::kCell, error);
   ASSERT_TRUE(link) << error;
+  auto monitor = rtgen_sil::DdsLink::open(kDomain, rtgen_sil::Role::kMonitor, error);
+  ASSERT_TRUE(monitor) << error;
   ASSERT_TRUE(link->wait_for_peer(std::chrono::seconds(20)));
   rtgen_sil::FirmwareNames names;
   ASSERT_TRUE(link->take_firmware_info(names, std::chrono::seconds(20)));
@@ -122,6 +124,16 @@ TEST(SilFirmware, LockStepExchangeEventsAndLinkLoss) {
   EXPECT_TRUE(command.commands[0].valid);
   EXPECT_EQ(command.commands[0].mode, 0U);  // torque
   EXPECT_EQ(command.commands[0].axis_count, 6U);
+
+  // A monitor on the same domain got the same events, by name.
+  std::vector<rtgen_sil_EventRecord> events;
+  for (int i = 0; i < 20 && monitor->take_events(events, std::chrono::milliseconds(100)) > 0U; ++i) {
+  }
+  bool monitor_saw_grip = false;
+  for (const rtgen_sil_EventRecord& e : events) {
+    monitor_saw_grip |= e.kind == rtgen_sil_kEventStart && std::string(e.name) == "RAgripOnBeltA" && e.tick == 0U;
+  }
+  EXPECT_TRUE(monitor_saw_grip) << events.size() << " events";
 
   // Silence beyond the link timeout: the firmware stops the application; the
   // next state gets the stop's events.
