@@ -25,7 +25,12 @@ gtest_discover_tests(rtgen_e2e_tests DISCOVERY_TIMEOUT 60)
 
 # Fuzz targets: with RTGEN_FUZZ (clang) they are libFuzzer binaries (scripts/fuzz.sh);
 # otherwise they link a replay main and CTest replays the seed corpus.
-foreach(target plan_parser_fuzz spec_loader_fuzz trace_reader_fuzz)
+# cell_layout_fuzz (the SIL cell's layout reader) needs the cell library.
+set(RTGEN_FUZZ_TARGETS plan_parser_fuzz spec_loader_fuzz trace_reader_fuzz)
+if(TARGET rtgen_sil_cell)
+  list(APPEND RTGEN_FUZZ_TARGETS cell_layout_fuzz)
+endif()
+foreach(target ${RTGEN_FUZZ_TARGETS})
   if(RTGEN_FUZZ)
     add_executable(${target} fuzz/${target}.cpp)
     target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
@@ -35,12 +40,20 @@ foreach(target plan_parser_fuzz spec_loader_fuzz trace_reader_fuzz)
   endif()
   target_link_libraries(${target} PRIVATE rtgen_core)
 endforeach()
+if(TARGET rtgen_sil_cell)
+  target_link_libraries(cell_layout_fuzz PRIVATE rtgen_sil_cell)
+  target_compile_definitions(cell_layout_fuzz PRIVATE RTGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
 if(NOT RTGEN_FUZZ)
   add_test(NAME fuzz_replay.plan_parser
            COMMAND plan_parser_fuzz ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/plan ${PROJECT_SOURCE_DIR}/plans)
   add_test(NAME fuzz_replay.spec_loader
            COMMAND spec_loader_fuzz ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/spec ${PROJECT_SOURCE_DIR}/plans)
   add_test(NAME fuzz_replay.trace_reader COMMAND trace_reader_fuzz ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/trace)
+  if(TARGET cell_layout_fuzz)
+    add_test(NAME fuzz_replay.cell_layout
+             COMMAND cell_layout_fuzz ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/cell ${PROJECT_SOURCE_DIR}/hil_sim/cells)
+  endif()
 endif()
 
 # target_runtime: execution machine, scheduler, visceral hold (tests/runtime/).

@@ -8,6 +8,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_library(rtgen_sil_cell STATIC
+  src/cell_assembly.cpp
   src/cell_contacts.cpp
   src/cell_faults.cpp
   src/cell_model.cpp

@@ -64,6 +64,7 @@ void CellModelImpl::collide_part(std::size_t p, dGeomID part_geom, dGeomID other
     const PartRecord& q = parts_[other_tag.index];
     if (part.state == PartState::kHeld && q.state == PartState::kHeld && part.arm == q.arm) return;
     if (part.asleep && q.asleep) return;
+    if (!collides(part, q)) return;
   } else if (part.asleep) {
     return;  // resting on static geometry: nothing to solve (cell_parts.cpp, "Sleep")
   }
@@ -75,7 +76,7 @@ void CellModelImpl::collide_part(std::size_t p, dGeomID part_geom, dGeomID other
   for (int k = 0; k < n; ++k) {
     dContact& c = contact[k];
     c.surface.mode = dContactApprox1 | dContactSoftCFM | dContactSoftERP;
-    c.surface.mu = spec_.layout.parts.friction;
+    c.surface.mu = spec_.layout.parts[part.kind].friction;
     if (other_tag.kind == GeomKind::kBeltStop || (other_tag.kind == GeomKind::kPart && std::abs(c.geom.normal[2]) < kSupportNormal)) {
       c.surface.mu = 0.0;  // side contacts (queue, end stop): one row each instead of three
     }
@@ -135,6 +136,15 @@ void CellModelImpl::read_fixture_forces() {
   for (std::size_t k = 0; k < fixture_contacts_.size(); ++k) {
     fixture_force_[fixture_contacts_[k].fixture] += feedback_[k].f1[2];  // up on the part = down on the fixture
   }
+  for (const PartRecord& part : parts_) {  // a locked fixture's clamps carry their parts too
+    if (part.clamp != nullptr) fixture_force_[part.clamp_fixture] += part.clamp_force.f1[2];
+  }
+}
+
+/// Parts collide unless one is an assembly's insert and the other its base kind
+/// (the base's hole is not modelled: cell_assembly.cpp).
+bool CellModelImpl::collides(const PartRecord& a, const PartRecord& b) const {
+  return kinds_collide_.empty() || kinds_collide_[a.kind * spec_.layout.parts.size() + b.kind] != 0;
 }
 
 }  // namespace rtgen_sil::internal

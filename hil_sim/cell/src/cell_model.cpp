@@ -29,6 +29,13 @@ std::unique_ptr<CellModel> CellModel::load(const std::filesystem::path& layout_y
   return std::unique_ptr<CellModel>(new CellModel(std::make_unique<internal::CellModelImpl>(std::move(*spec))));
 }
 
+std::unique_ptr<CellModel> CellModel::load_from_text(std::string_view layout_yaml, const std::filesystem::path& as_if_at,
+                                                     std::string& error) {
+  std::optional<internal::CellSpec> spec = internal::load_cell_spec_text(layout_yaml, as_if_at, error);
+  if (!spec) return nullptr;
+  return std::unique_ptr<CellModel>(new CellModel(std::make_unique<internal::CellModelImpl>(std::move(*spec))));
+}
+
 CellModel::CellModel(std::unique_ptr<internal::CellModelImpl> impl) : impl_(std::move(impl)) {}
 CellModel::~CellModel() = default;
 

@@ -157,6 +157,11 @@ CellModelImpl::CellModelImpl(CellSpec spec) : spec_(std::move(spec)) {
     fixtures_.push_back(geom);
   }
   fixture_force_.assign(fixtures_.size(), 0.0);
+  fixture_locked_.assign(fixtures_.size(), -1);
+  for (const ResourceEntry& entry : spec_.resources) {
+    if (entry.kind == ResourceKind::kFixture && entry.index < fixture_locked_.size()) fixture_locked_[entry.index] = 0;
+  }
+  init_assemblies();
   feedback_.resize(kMaxFixtureContacts);
   fixture_contacts_.reserve(kMaxFixtureContacts);
 
@@ -178,8 +183,15 @@ CellModelImpl::CellModelImpl(CellSpec spec) : spec_(std::move(spec)) {
         break;
       }
       case SensorKind::kWeight:
+      case SensorKind::kForce:
         for (std::size_t f = 0; f < L.fixtures.size(); ++f) {
           if (L.fixtures[f].name == layout.target) sensor.target = f;
+        }
+        break;
+      case SensorKind::kInsertion:
+      case SensorKind::kAssembled:
+        for (std::size_t k = 0; k < L.assemblies.size(); ++k) {
+          if (L.assemblies[k].name == layout.target) sensor.target = k;
         }
         break;
       case SensorKind::kProximity:
@@ -203,6 +215,25 @@ CellModelImpl::~CellModelImpl() {
   if (contacts_ != nullptr) dJointGroupDestroy(contacts_);
   if (space_ != nullptr) dSpaceDestroy(space_);  // and the geoms in it
   if (world_ != nullptr) dWorldDestroy(world_);  // and the bodies and joints
+}
+
+/// The kind pairs that do not collide (an insert and its base) and the counters.
+void CellModelImpl::init_assemblies() {
+  const CellLayout& L = spec_.layout;
+  assembly_count_.assign(L.assemblies.size(), 0);
+  if (L.assemblies.empty()) return;
+  const std::size_t n = L.parts.size();
+  kinds_collide_.assign(n * n, 1);
+  auto kind_index = [&](const std::string& name) {
+    for (std::size_t k = 0; k < n; ++k) {
+      if (L.parts[k].name == name) return k;
+    }
+    return kNoIndex;
+  };
+  for (const AssemblyLayout& a : L.assemblies) {
+    const std::size_t base = kind_index(a.base), insert = kind_index(a.insert);
+    kinds_collide_[base * n + insert] = kinds_collide_[insert * n + base] = 0;
+  }
 }
 
 GeomTag* CellModelImpl::tag(GeomKind kind, std::size_t index) {
@@ -289,8 +320,8 @@ void CellModelImpl::set_command(std::size_t resource, const rtgen_rt::ActuatorCo
       }
       break;
     }
-    case ResourceKind::kFixture:
-    case ResourceKind::kSensor: break;  // nothing in the cell moves for them
+    case ResourceKind::kFixture: command_fixture(entry.index, command); break;
+    case ResourceKind::kSensor: break;  // nothing in the cell moves for it
   }
   brake_events("");
 }
@@ -372,7 +403,8 @@ void CellModelImpl::update_sensors() {
         sensor.value = sensor.raw;
         break;
       }
-      case SensorKind::kWeight: {
+      case SensorKind::kWeight:
+      case SensorKind::kForce: {
         const double measured = fixture_force_[sensor.target];
         if (sensor.layout.filter_s > 0.0) {
           sensor.weight += (h / (sensor.layout.filter_s + h)) * (measured - sensor.weight);
@@ -380,9 +412,21 @@ void CellModelImpl::update_sensors() {
           sensor.weight = measured;
         }
         sensor.raw = sensor.weight;
-        sensor.value = sensor.weight < sensor.layout.empty_below ? 1.0 : 0.0;
+        if (sensor.layout.kind == SensorKind::kWeight) {
+          sensor.value = sensor.weight < sensor.layout.empty_below ? 1.0 : 0.0;
+        } else {
+          sensor.value = sensor.weight > sensor.layout.high_above ? 1.0 : 0.0;
+        }
         break;
       }
+      case SensorKind::kInsertion:
+        sensor.raw = insertion_in_place(sensor.layout, sensor.target) ? 1.0 : 0.0;
+        sensor.value = sensor.raw;
+        break;
+      case SensorKind::kAssembled:
+        sensor.raw = assembly_ready(sensor.target) ? 1.0 : 0.0;
+        sensor.value = sensor.raw;
+        break;
       case SensorKind::kProximity:
         sensor.raw = arms_[sensor.target].held_part != kNoIndex ? 1.0 : 0.0;
         sensor.value = sensor.raw;
@@ -482,6 +526,9 @@ std::uint64_t CellModelImpl::state_digest() const {
     digest.add(&open, sizeof open);
   }
   for (const SensorState& sensor : sensors_) digest.add(sensor.raw);
+  for (const int locked : fixture_locked_) {  // fixture resources only: none in cell43
+    if (locked >= 0) digest.add(&locked, sizeof locked);
+  }
   return digest.value();
 }
 

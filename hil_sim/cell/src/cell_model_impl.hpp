@@ -75,10 +75,12 @@ struct GripperState {
   bool commanded_open = false;  ///< the command in force is "open"
 };
 
-enum class PartState { kFree, kHeld, kStored, kRemoved };
+/// kAssembled: an insert fixed into its base (geom off; the base stands for both).
+enum class PartState { kFree, kHeld, kStored, kRemoved, kAssembled };
 
 struct PartRecord {
   std::string id;
+  std::size_t kind = 0;                ///< index into CellLayout::parts
   dBodyID body = nullptr;
   dGeomID geom = nullptr;
   PartState state = PartState::kFree;
@@ -97,13 +99,26 @@ struct PartRecord {
   std::vector<bool> cuts_beam;         ///< per sensor (photocells only)
   bool asleep = false;                 ///< body disabled while it rests (see cell_parts.cpp)
   std::uint64_t still_steps = 0;
+  std::size_t assembly = kNoIndex;     ///< into assemblies_ (base or insert of it)
+  dJointID clamp = nullptr;            ///< a locked fixture holds it (cell_assembly.cpp)
+  std::size_t clamp_fixture = kNoIndex;
+  dJointFeedback clamp_force{};        ///< the clamp's force, part of the fixture's load
+};
+
+/// Two parts made one by an insertion (cell_assembly.cpp).
+struct AssemblyRecord {
+  std::string id;                      ///< asm1, asm2 ...
+  std::size_t layout = kNoIndex;       ///< into CellLayout::assemblies
+  std::size_t base = kNoIndex;         ///< parts
+  std::size_t insert = kNoIndex;
+  dJointID joint = nullptr;            ///< insert fixed to base
 };
 
 struct SensorState {
   SensorLayout layout;
   std::size_t target = kNoIndex;  ///< belt, fixture or arm index
   dGeomID ray = nullptr;
-  double weight = 0.0;            ///< filtered (N)
+  double weight = 0.0;            ///< filtered (N): weight and force sensors
   double raw = 0.0;
   double value = 0.0;
   bool stuck = false;
@@ -166,9 +181,12 @@ class CellModelImpl {
   void collide_part(std::size_t part, dGeomID part_geom, dGeomID other);
   void collide_arm(std::size_t arm, dGeomID link_geom, dGeomID obstacle);
   void read_fixture_forces();
+  bool collides(const PartRecord& a, const PartRecord& b) const;
 
   // cell_parts.cpp
   void spawn_parts();
+  void spawn_kind(std::size_t kind);
+  void freeze_stored(PartRecord& part);
   void release_by_grippers();
   void update_grasps();
   void attach(std::size_t arm, std::size_t part);
@@ -179,9 +197,21 @@ class CellModelImpl {
   void wake(std::size_t part);
   void wake_parts_on(const std::string& support);
   std::string support_name(const GeomTag& tag) const;
+  Eigen::Vector3d grip_point(const PartRecord& part) const;
+
+  // cell_assembly.cpp
+  void command_fixture(std::size_t fixture, const rtgen_rt::ActuatorCommand& command);
+  void lock_fixture(std::size_t fixture);
+  void unlock_fixture(std::size_t fixture);
+  bool try_insert(std::size_t arm);
+  void assemble(std::size_t base, std::size_t insert, std::size_t layout);
+  bool insertion_in_place(const SensorLayout& sensor, std::size_t assembly_layout) const;
+  bool assembly_ready(std::size_t assembly_layout) const;
+  const std::string& unit_id(const PartRecord& part) const;
 
   // cell_model_impl.cpp
   void update_sensors();
+  void init_assemblies();
   void brake_events(const std::string& why);
   void event(std::string kind, std::string part, std::string where, std::string detail);
   GeomTag* tag(GeomKind kind, std::size_t index);
@@ -199,6 +229,10 @@ class CellModelImpl {
   std::vector<BeltState> belts_;
   std::vector<GripperState> grippers_;
   std::vector<dGeomID> fixtures_;
+  std::vector<int> fixture_locked_;        // per fixture: -1 not a resource, 0 unlocked, 1 locked
+  std::vector<AssemblyRecord> assemblies_;
+  std::vector<std::size_t> assembly_count_;  // per CellLayout::assemblies entry
+  std::vector<char> kinds_collide_;        // part kind x part kind: 0 = an insert and its base
   std::vector<ObstacleState> obstacles_;
   std::vector<PartRecord> parts_;
   std::vector<SensorState> sensors_;

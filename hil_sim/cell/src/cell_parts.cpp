@@ -40,18 +40,24 @@ Eigen::Vector3d centre(const PartRecord& part) { return from_ode_vector(dBodyGet
 }  // namespace
 
 void CellModelImpl::spawn_parts() {
-  const PartsLayout& layout = spec_.layout.parts;
-  if (layout.count == 0) return;
+  std::size_t total = 0;
+  for (const PartsLayout& layout : spec_.layout.parts) total += layout.count;
+  parts_.reserve(total);  // never grows: clamp feedback addresses stay valid
+  for (std::size_t k = 0; k < spec_.layout.parts.size(); ++k) spawn_kind(k);
+}
+
+void CellModelImpl::spawn_kind(std::size_t kind) {
+  const PartsLayout& layout = spec_.layout.parts[kind];
   std::size_t belt_index = 0;
   for (std::size_t b = 0; b < belts_.size(); ++b) {
     if (belts_[b].layout.name == layout.belt) belt_index = b;
   }
   const BeltState& belt = belts_[belt_index];
   const double yaw = std::atan2(belt.dir.y(), belt.dir.x());
-  parts_.reserve(layout.count);
   for (std::size_t i = 0; i < layout.count; ++i) {
     PartRecord part;
-    part.id = "part" + std::to_string(i + 1);
+    part.id = layout.name + std::to_string(i + 1);
+    part.kind = kind;
     part.body = dBodyCreate(world_);
     dMass mass;
     dMassSetBoxTotal(&mass, layout.mass, layout.size[0], layout.size[1], layout.size[2]);
@@ -64,7 +70,7 @@ void CellModelImpl::spawn_parts() {
     set_body_pose(part.body, pose);
     part.geom = dCreateBox(space_, layout.size[0], layout.size[1], layout.size[2]);
     dGeomSetBody(part.geom, part.body);
-    dGeomSetData(part.geom, tag(GeomKind::kPart, i));
+    dGeomSetData(part.geom, tag(GeomKind::kPart, parts_.size()));
     dGeomSetCategoryBits(part.geom, kCategoryPart);
     dGeomSetCollideBits(part.geom, kCategoryPart | kCategoryStatic | kCategoryObstacle);
     part.location = belt.layout.name;
@@ -74,6 +80,16 @@ void CellModelImpl::spawn_parts() {
     parts_.push_back(part);
     event("part_spawned", parts_.back().id, belt.layout.name, "");
   }
+}
+
+/// Where a tool takes the part and where a place wants it: the kind's grip point,
+/// or the assembly's for the base of one.
+Eigen::Vector3d CellModelImpl::grip_point(const PartRecord& part) const {
+  const std::array<double, 3>& g = part.assembly != kNoIndex
+                                       ? spec_.layout.assemblies[assemblies_[part.assembly].layout].grip
+                                       : spec_.layout.parts[part.kind].grip;
+  if (g[0] == 0.0 && g[1] == 0.0 && g[2] == 0.0) return centre(part);
+  return body_pose(part.body) * Eigen::Vector3d(g[0], g[1], g[2]);
 }
 
 void CellModelImpl::attach(std::size_t a, std::size_t p) {
@@ -111,6 +127,17 @@ void CellModelImpl::store(std::size_t p, std::size_t place) {
   const std::string arm = arms_[part.arm].arm->name();
   detach(p);
   part.released_by = kNoIndex;
+  freeze_stored(part);
+  if (part.assembly != kNoIndex) {  // the insert goes with its base
+    AssemblyRecord& assembly = assemblies_[part.assembly];
+    if (assembly.joint != nullptr) dJointDestroy(assembly.joint);
+    assembly.joint = nullptr;
+    freeze_stored(parts_[assembly.insert]);
+  }
+  event("part_stored", unit_id(part), spec_.layout.places[place].name, arm);
+}
+
+void CellModelImpl::freeze_stored(PartRecord& part) {
   part.state = PartState::kStored;
   part.stored_at = centre(part);
   dBodySetLinearVel(part.body, 0.0, 0.0, 0.0);
@@ -118,7 +145,6 @@ void CellModelImpl::store(std::size_t p, std::size_t place) {
   dBodyDisable(part.body);
   dGeomDisable(part.geom);
   part.location = "stored";
-  event("part_stored", part.id, spec_.layout.places[place].name, arm);
 }
 
 void CellModelImpl::release_by_grippers() {
@@ -137,10 +163,11 @@ void CellModelImpl::update_grasps() {
     ArmState& arm = arms_[a];
     const double tolerance = arm.arm->layout().grasp_tolerance;
     if (arm.held_part != kNoIndex) {
+      if (try_insert(a)) continue;
       if (arm.place != kNoIndex) {
         const PlaceLayout& place = spec_.layout.places[arm.place];
         const Eigen::Vector3d target(place.position[0], place.position[1], place.position[2]);
-        if ((centre(parts_[arm.held_part]) - target).norm() <= place.tolerance) store(arm.held_part, arm.place);
+        if ((grip_point(parts_[arm.held_part]) - target).norm() <= place.tolerance) store(arm.held_part, arm.place);
       }
       continue;
     }
@@ -152,8 +179,8 @@ void CellModelImpl::update_grasps() {
     double best_distance = tolerance;
     for (std::size_t p = 0; p < parts_.size(); ++p) {
       PartRecord& part = parts_[p];
-      if (part.state != PartState::kFree) continue;
-      const double distance = (centre(part) - tool).norm();
+      if (part.state != PartState::kFree || part.clamp != nullptr) continue;  // a locked fixture holds it
+      const double distance = (grip_point(part) - tool).norm();
       if (part.released_by == a) {
         if (distance > 2.0 * tolerance) part.released_by = kNoIndex;
         continue;
@@ -187,6 +214,7 @@ void CellModelImpl::update_part_locations() {
       case PartState::kHeld: part.location = arms_[part.arm].arm->name(); continue;
       case PartState::kStored: part.location = "stored"; continue;
       case PartState::kRemoved: part.location = "removed"; continue;
+      case PartState::kAssembled: part.location = assemblies_[part.assembly].id; continue;
       case PartState::kFree: break;
     }
     std::string where = kMoving;
@@ -265,6 +293,10 @@ std::vector<PartStatus> CellModelImpl::parts() const {
   for (const PartRecord& part : parts_) {
     const Eigen::Vector3d p = part.state == PartState::kStored ? part.stored_at : centre(part);
     out.push_back(PartStatus{part.id, part.location, {p.x(), p.y(), p.z()}});
+  }
+  for (const AssemblyRecord& assembly : assemblies_) {  // and each assembly, where its base is
+    const PartStatus base = out[assembly.base];
+    out.push_back(PartStatus{assembly.id, base.location, base.position});
   }
   return out;
 }

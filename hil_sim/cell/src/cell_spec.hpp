@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "rtgen/spec/robot_model.hpp"
@@ -49,6 +50,10 @@ struct CellSpec {
 /// Reads a layout file, its task spec and robot models. On any error returns
 /// std::nullopt and sets `error` to the diagnostics, `file:line:col: error: ...`.
 std::optional<CellSpec> load_cell_spec(const std::filesystem::path& layout_yaml, std::string& error);
+/// The same from the layout's text, read as if it were the file `as_if_at` (its
+/// name in the diagnostics; `tasks:` is relative to its folder).
+std::optional<CellSpec> load_cell_spec_text(std::string_view yaml, const std::filesystem::path& as_if_at,
+                                            std::string& error);
 
 }  // namespace rtgen_sil::internal
 

@@ -70,7 +70,7 @@ class LayoutReader {
     const YAML::Node top = *parsed;
     if (!reader_.check_map(top, "the cell layout",
                            {"rtgen_cell", "tasks", "physics", "arms", "conveyors", "fixtures", "places", "parts",
-                            "sensors"},
+                            "assemblies", "sensors"},
                            {"rtgen_cell", "tasks", "arms", "sensors"})) {
       return std::nullopt;
     }
@@ -96,7 +96,11 @@ class LayoutReader {
     read_named(top["places"], "places", [&](const std::string& name, const YAML::Node& key, const YAML::Node& body) {
       read_place(name, key, body);
     });
-    if (top["parts"]) read_parts(top["parts"]);
+    if (top["parts"]) read_part_kinds(top["parts"]);
+    read_named(top["assemblies"], "assemblies",
+               [&](const std::string& name, const YAML::Node& key, const YAML::Node& body) {
+                 read_assembly(name, key, body);
+               });
     read_named(top["sensors"], "sensors", [&](const std::string& name, const YAML::Node& key, const YAML::Node& body) {
       read_sensor(name, key, body);
     });
@@ -181,6 +185,17 @@ class LayoutReader {
 
   // ---- Scalar helpers -------------------------------------------------------
 
+  /// YamlReader::check_map, and false when a required key is missing (it has
+  /// been reported): the callers read required keys without looking.
+  bool check_keys(const YAML::Node& node, const std::string& what, std::initializer_list<std::string_view> allowed,
+                  std::initializer_list<std::string_view> required) {
+    if (!reader_.check_map(node, what, allowed, required)) return false;
+    for (std::string_view key : required) {
+      if (!node[std::string(key)]) return false;
+    }
+    return true;
+  }
+
   bool read_in(const YAML::Node& node, const std::string& what, double lo, double hi, double& out,
                bool open_lo = false) {
     double value = 0.0;
@@ -232,7 +247,7 @@ class LayoutReader {
   // ---- Sections -------------------------------------------------------------
 
   void read_physics(const YAML::Node& node) {
-    if (!reader_.check_map(node, "'physics'",
+    if (!check_keys(node, "'physics'",
                            {"step", "erp", "cfm", "min_link_mass", "inertia", "contact_cfm", "contact_erp"}, {})) {
       return;
     }
@@ -258,7 +273,7 @@ class LayoutReader {
       return;
     }
     const std::string what = "arm '" + name + "'";
-    if (!reader_.check_map(body, what,
+    if (!check_keys(body, what,
                            {"base", "initial_q", "tool", "grasp_tolerance", "grasp_speed", "link_radius", "hold_gain",
                             "gripper", "release_at"},
                            {"base", "initial_q"})) {
@@ -277,7 +292,7 @@ class LayoutReader {
     ArmLayout arm;
     arm.name = name;
     const YAML::Node base = body["base"];
-    if (reader_.check_map(base, what + " base", {"position", "yaw"}, {"position"})) {
+    if (check_keys(base, what + " base", {"position", "yaw"}, {"position"})) {
       read_array(base["position"], what + " base position", arm.base.position);
       if (base["yaw"]) read_in(base["yaw"], what + " base yaw (rad)", -2.0 * std::numbers::pi, 2.0 * std::numbers::pi,
                                arm.base.yaw);
@@ -324,14 +339,15 @@ class LayoutReader {
       return;
     }
     const std::string what = "conveyor '" + name + "'";
-    if (!reader_.check_map(body, what,
+    if (!check_keys(body, what,
                            {"from", "to", "top", "width", "thickness", "max_speed", "speed_scale", "end_stop_height"},
                            {"from", "to", "top", "width"})) {
       return;
     }
     ConveyorLayout belt;
     belt.name = name;
-    const bool ends = read_array(body["from"], what + " from", belt.from) & read_array(body["to"], what + " to", belt.to);
+    const bool from_ok = read_array(body["from"], what + " from", belt.from);  // both read: both reported
+    const bool ends = read_array(body["to"], what + " to", belt.to) && from_ok;
     if (ends && std::hypot(belt.to[0] - belt.from[0], belt.to[1] - belt.from[1]) < 0.05) {
       reader_.error(body["to"], what + ": 'from' and 'to' must be at least 0.05 m apart", "range");
     }
@@ -353,7 +369,7 @@ class LayoutReader {
                              " resource of " + spec_.layout.tasks_path, "conflict");
       return;
     }
-    if (!reader_.check_map(body, what, {"position", "size"}, {"position", "size"})) return;
+    if (!check_keys(body, what, {"position", "size"}, {"position", "size"})) return;
     FixtureLayout fixture;
     fixture.name = name;
     read_array(body["position"], what + " position (centre of the top face)", fixture.position);
@@ -363,7 +379,7 @@ class LayoutReader {
 
   void read_place(const std::string& name, const YAML::Node& /*key*/, const YAML::Node& body) {
     const std::string what = "place '" + name + "'";
-    if (!reader_.check_map(body, what, {"position", "tolerance"}, {"position"})) return;
+    if (!check_keys(body, what, {"position", "tolerance"}, {"position"})) return;
     PlaceLayout place;
     place.name = name;
     read_array(body["position"], what + " position", place.position);
@@ -371,21 +387,54 @@ class LayoutReader {
     spec_.layout.places.push_back(std::move(place));
   }
 
-  void read_parts(const YAML::Node& node) {
-    if (!reader_.check_map(node, "'parts'", {"count", "size", "mass", "belt", "first", "spacing", "friction"},
+  /// `parts:` is one kind (it has a `count`) or a map of named kinds.
+  void read_part_kinds(const YAML::Node& node) {
+    if (node.IsMap() && node["count"]) {
+      read_parts("part", node);
+      return;
+    }
+    read_named(node, "parts", [&](const std::string& name, const YAML::Node& /*key*/, const YAML::Node& body) {
+      read_parts(name, body);
+    });
+  }
+
+  void read_parts(const std::string& kind, const YAML::Node& node) {
+    const std::string what = kind == "part" ? "'parts'" : "part kind '" + kind + "'";
+    if (!check_keys(node, what, {"count", "size", "mass", "belt", "first", "spacing", "friction", "grip"},
                            {"count", "belt"})) {
       return;
     }
-    PartsLayout& parts = spec_.layout.parts;
+    PartsLayout parts;
+    parts.name = kind;
     std::int64_t count = 0;
     if (reader_.read_integer(node["count"], "the part count", 0, 64, count)) parts.count = static_cast<std::size_t>(count);
     if (node["size"]) read_array(node["size"], "the part size", parts.size, true);
     if (node["mass"]) read_positive(node["mass"], "the part mass (kg)", parts.mass);
-    if (reader_.read_name(node["belt"], "the parts' belt", parts.belt)) parts_belt_node_ = node["belt"];
+    reader_.read_name(node["belt"], "the parts' belt", parts.belt);
     if (node["first"]) read_in(node["first"], "first (m)", 0.0, 100.0, parts.first);
     if (node["spacing"]) read_in(node["spacing"], "spacing (m)", 0.0, 100.0, parts.spacing);
     if (node["friction"]) read_in(node["friction"], "the part friction", 0.0, 10.0, parts.friction);
-    parts_node_ = node;
+    if (node["grip"]) read_array(node["grip"], what + " grip", parts.grip);
+    spec_.layout.parts.push_back(std::move(parts));
+    parts_nodes_.push_back(node);
+  }
+
+  void read_assembly(const std::string& name, const YAML::Node& /*key*/, const YAML::Node& body) {
+    const std::string what = "assembly '" + name + "'";
+    if (!check_keys(body, what, {"base", "insert", "fixture", "seat", "grip", "tolerance"},
+                           {"base", "insert", "fixture", "seat"})) {
+      return;
+    }
+    AssemblyLayout assembly;
+    assembly.name = name;
+    reader_.read_name(body["base"], what + " base", assembly.base);
+    reader_.read_name(body["insert"], what + " insert", assembly.insert);
+    reader_.read_name(body["fixture"], what + " fixture", assembly.fixture);
+    read_array(body["seat"], what + " seat", assembly.seat);
+    if (body["grip"]) read_array(body["grip"], what + " grip", assembly.grip);
+    if (body["tolerance"]) read_positive(body["tolerance"], what + " tolerance (m)", assembly.tolerance);
+    spec_.layout.assemblies.push_back(std::move(assembly));
+    assembly_nodes_.push_back(body);
   }
 
   void read_sensor(const std::string& name, const YAML::Node& key, const YAML::Node& body) {
@@ -394,24 +443,32 @@ class LayoutReader {
       return;
     }
     const std::string what = "sensor '" + name + "'";
-    if (!reader_.check_map(body, what,
-                           {"kind", "belt", "fixture", "arm", "from_end", "height", "empty_below", "filter"},
+    if (!check_keys(body, what,
+                           {"kind", "belt", "fixture", "arm", "assembly", "from_end", "height", "empty_below",
+                            "filter", "high_above", "reach", "range"},
                            {"kind"})) {
       return;
     }
     SensorLayout sensor;
     sensor.name = name;
     std::size_t kind = 0;
-    if (!reader_.read_enum(body["kind"], "sensor kind", {"photocell", "weight", "proximity"}, kind)) return;
-    sensor.kind = kind == 0 ? SensorKind::kPhotocell : kind == 1 ? SensorKind::kWeight : SensorKind::kProximity;
-    const char* target_key = kind == 0 ? "belt" : kind == 1 ? "fixture" : "arm";
-    const std::vector<std::pair<const char*, SensorKind>> only = {
-        {"belt", SensorKind::kPhotocell},        {"from_end", SensorKind::kPhotocell},
-        {"height", SensorKind::kPhotocell},      {"fixture", SensorKind::kWeight},
-        {"empty_below", SensorKind::kWeight},    {"filter", SensorKind::kWeight},
-        {"arm", SensorKind::kProximity}};
-    for (const auto& [field, owner] : only) {
-      if (body[field] && owner != sensor.kind) {
+    static const std::vector<std::string_view> kinds = {"photocell", "weight", "proximity", "force", "insertion", "assembled"};
+    if (!reader_.read_enum(body["kind"], "sensor kind", kinds, kind)) return;
+    static const SensorKind kind_of[] = {SensorKind::kPhotocell, SensorKind::kWeight,    SensorKind::kProximity,
+                                         SensorKind::kForce,     SensorKind::kInsertion, SensorKind::kAssembled};
+    static const char* const target_of[] = {"belt", "fixture", "arm", "fixture", "assembly", "assembly"};
+    sensor.kind = kind_of[kind];
+    const char* target_key = target_of[kind];
+    using K = SensorKind;
+    const std::vector<std::pair<const char*, std::vector<K>>> only = {
+        {"belt", {K::kPhotocell}},     {"from_end", {K::kPhotocell}},
+        {"height", {K::kPhotocell}},   {"fixture", {K::kWeight, K::kForce}},
+        {"empty_below", {K::kWeight}}, {"filter", {K::kWeight, K::kForce}},
+        {"high_above", {K::kForce}},   {"arm", {K::kProximity}},
+        {"assembly", {K::kInsertion, K::kAssembled}}, {"reach", {K::kInsertion}},
+        {"range", {K::kInsertion}}};
+    for (const auto& [field, owners] : only) {
+      if (body[field] && std::find(owners.begin(), owners.end(), sensor.kind) == owners.end()) {
         reader_.error(body[field], what + ": '" + field + "' does not apply to a " + body["kind"].Scalar() + " sensor",
                       "unknown-key");
       }
@@ -432,9 +489,14 @@ class LayoutReader {
     if (body["empty_below"] && sensor.kind == SensorKind::kWeight) {
       read_positive(body["empty_below"], what + " empty_below (N)", sensor.empty_below);
     }
-    if (body["filter"] && sensor.kind == SensorKind::kWeight) {
+    if (body["filter"] && (sensor.kind == SensorKind::kWeight || sensor.kind == SensorKind::kForce)) {
       read_in(body["filter"], what + " filter (s)", 0.0, 10.0, sensor.filter_s);
     }
+    if (body["high_above"] && sensor.kind == SensorKind::kForce) {
+      read_positive(body["high_above"], what + " high_above (N)", sensor.high_above);
+    }
+    if (body["reach"] && sensor.kind == SensorKind::kInsertion) read_positive(body["reach"], what + " reach (m)", sensor.reach);
+    if (body["range"] && sensor.kind == SensorKind::kInsertion) read_positive(body["range"], what + " range (m)", sensor.range);
     spec_.layout.sensors.push_back(std::move(sensor));
   }
 
@@ -496,36 +558,68 @@ class LayoutReader {
       }
     }
     for (const auto& [sensor_name, node] : sensor_target_nodes_) {
+      const std::string& name = sensor_name;  // clang 14 cannot capture a structured binding
       const SensorLayout& s = *std::find_if(L.sensors.begin(), L.sensors.end(),
-                                            [&](const SensorLayout& x) { return x.name == sensor_name; });
-      const bool ok = s.kind == SensorKind::kPhotocell ? has(L.conveyors, s.target)
-                      : s.kind == SensorKind::kWeight  ? has(L.fixtures, s.target)
-                                                       : has(L.arms, s.target);
+                                            [&](const SensorLayout& x) { return x.name == name; });
+      bool ok = false;
+      const char* what = "an arm";
+      switch (s.kind) {
+        case SensorKind::kPhotocell: ok = has(L.conveyors, s.target), what = "a conveyor"; break;
+        case SensorKind::kWeight:
+        case SensorKind::kForce: ok = has(L.fixtures, s.target), what = "a fixture"; break;
+        case SensorKind::kProximity: ok = has(L.arms, s.target); break;
+        case SensorKind::kInsertion:
+        case SensorKind::kAssembled: ok = has(L.assemblies, s.target), what = "an assembly"; break;
+      }
       if (!ok) {
-        const char* what = s.kind == SensorKind::kPhotocell ? "a conveyor" : s.kind == SensorKind::kWeight ? "a fixture" : "an arm";
         reader_.error(node, "sensor '" + s.name + "': '" + s.target + "' is not " + what + " of the layout", "undefined-name");
       }
     }
-    if (L.parts.count > 0 || parts_node_) {
-      if (!has(L.conveyors, L.parts.belt)) {
-        reader_.error(parts_belt_node_ ? parts_belt_node_ : top_, "the parts' belt '" + L.parts.belt + "' is not a conveyor of the layout",
+    for (std::size_t k = 0; k < L.parts.size(); ++k) check_parts(L.parts[k], parts_nodes_[k]);
+    for (std::size_t k = 0; k < L.assemblies.size(); ++k) check_assembly(L.assemblies[k], assembly_nodes_[k]);
+  }
+
+  void check_parts(const PartsLayout& parts, const YAML::Node& node) {
+    const CellLayout& L = spec_.layout;
+    if (has(L.assemblies, parts.name)) {
+      reader_.error(node, "part kind '" + parts.name + "' has the name of an assembly", "conflict");
+    }
+    const auto belt = std::find_if(L.conveyors.begin(), L.conveyors.end(),
+                                   [&](const ConveyorLayout& c) { return c.name == parts.belt; });
+    if (belt == L.conveyors.end()) {
+      reader_.error(node["belt"], "the parts' belt '" + parts.belt + "' is not a conveyor of the layout", "undefined-name");
+      return;
+    }
+    if (parts.count == 0) return;
+    const double length = std::hypot(belt->to[0] - belt->from[0], belt->to[1] - belt->from[1]);
+    const double last = parts.first + static_cast<double>(parts.count - 1) * parts.spacing + 0.5 * parts.size[0];
+    if (parts.first < 0.5 * parts.size[0] || last > length) {
+      std::ostringstream msg;
+      msg << "the parts do not fit on belt '" << belt->name << "' (" << length << " m): they need from "
+          << parts.first - 0.5 * parts.size[0] << " to " << last << " m from its end";
+      reader_.error(node, msg.str(), "range");
+    }
+    if (parts.count > 1 && parts.spacing < parts.size[0]) {
+      reader_.error(node["spacing"] ? node["spacing"] : node,
+                    "the part spacing is smaller than the part length: the parts would overlap", "range");
+    }
+  }
+
+  void check_assembly(const AssemblyLayout& assembly, const YAML::Node& node) {
+    const CellLayout& L = spec_.layout;
+    for (const char* field : {"base", "insert"}) {
+      const std::string& kind = std::string(field) == "base" ? assembly.base : assembly.insert;
+      if (!has(L.parts, kind)) {
+        reader_.error(node[field], "assembly '" + assembly.name + "': '" + kind + "' is not a part kind of the layout",
                       "undefined-name");
-      } else if (L.parts.count > 0) {
-        const ConveyorLayout& belt = *std::find_if(L.conveyors.begin(), L.conveyors.end(),
-                                                   [&](const ConveyorLayout& c) { return c.name == L.parts.belt; });
-        const double length = std::hypot(belt.to[0] - belt.from[0], belt.to[1] - belt.from[1]);
-        const double last = L.parts.first + static_cast<double>(L.parts.count - 1) * L.parts.spacing + 0.5 * L.parts.size[0];
-        if (L.parts.first < 0.5 * L.parts.size[0] || last > length) {
-          std::ostringstream msg;
-          msg << "the parts do not fit on belt '" << belt.name << "' (" << length << " m): they need from "
-              << L.parts.first - 0.5 * L.parts.size[0] << " to " << last << " m from its end";
-          reader_.error(parts_node_, msg.str(), "range");
-        }
-        if (L.parts.count > 1 && L.parts.spacing < L.parts.size[0]) {
-          reader_.error(parts_node_["spacing"] ? parts_node_["spacing"] : parts_node_,
-                        "the part spacing is smaller than the part length: the parts would overlap", "range");
-        }
       }
+    }
+    if (assembly.base == assembly.insert) {
+      reader_.error(node["insert"], "assembly '" + assembly.name + "': base and insert must be different kinds", "conflict");
+    }
+    if (!has(L.fixtures, assembly.fixture)) {
+      reader_.error(node["fixture"], "assembly '" + assembly.name + "': '" + assembly.fixture +
+                                         "' is not a fixture of the layout", "undefined-name");
     }
   }
 
@@ -549,6 +643,10 @@ class LayoutReader {
                                      [&](const ConveyorLayout& c) { return c.name == r.name; });
         entry.index = conveyors.size();
         conveyors.push_back(*it);
+      } else if (r.kind == rtgen::ResourceKind::Fixture) {
+        const auto it = std::find_if(L.fixtures.begin(), L.fixtures.end(),
+                                     [&](const FixtureLayout& f) { return f.name == r.name; });
+        entry.index = static_cast<std::size_t>(it - L.fixtures.begin());
       }
       spec_.resources.push_back(entry);
     }
@@ -576,8 +674,8 @@ class LayoutReader {
   YamlReader reader_;
   DiagEngine& diags_;
   YAML::Node top_;
-  YAML::Node parts_node_;
-  YAML::Node parts_belt_node_;
+  std::vector<YAML::Node> parts_nodes_;     // parallel to spec_.layout.parts
+  std::vector<YAML::Node> assembly_nodes_;  // parallel to spec_.layout.assemblies
   CellSpec spec_;
   rtgen::TaskModel tasks_;
   std::vector<rtgen::RobotModel> robots_;
@@ -589,26 +687,40 @@ class LayoutReader {
 
 }  // namespace
 
+namespace {
+
+std::optional<CellSpec> read_layout(SourceManager& sources, FileId file, std::string& error) {
+  DiagEngine diags(sources);
+  LayoutReader reader(sources, file, diags);
+  std::optional<CellSpec> spec = reader.read();
+  if (!spec || diags.has_errors()) {
+    std::ostringstream out;
+    diags.render(out);
+    error = out.str();
+    if (error.empty()) error = sources.path(file) + ": error: the cell layout could not be read\n";
+    return std::nullopt;
+  }
+  error.clear();
+  return spec;
+}
+
+}  // namespace
+
 std::optional<CellSpec> load_cell_spec(const std::filesystem::path& layout_yaml, std::string& error) {
   SourceManager sources;
-  DiagEngine diags(sources);
-  std::optional<CellSpec> spec;
   const std::optional<FileId> file = sources.load_file(layout_yaml.string());
   if (!file) {
     error = layout_yaml.string() + ": error: cannot read the cell layout\n";
     return std::nullopt;
   }
-  LayoutReader reader(sources, *file, diags);
-  spec = reader.read();
-  if (!spec || diags.has_errors()) {
-    std::ostringstream out;
-    diags.render(out);
-    error = out.str();
-    if (error.empty()) error = layout_yaml.string() + ": error: the cell layout could not be read\n";
-    return std::nullopt;
-  }
-  error.clear();
-  return spec;
+  return read_layout(sources, *file, error);
+}
+
+std::optional<CellSpec> load_cell_spec_text(std::string_view yaml, const std::filesystem::path& as_if_at,
+                                            std::string& error) {
+  SourceManager sources;
+  const FileId file = sources.add_file(as_if_at.string(), std::string(yaml));
+  return read_layout(sources, file, error);
 }
 
 }  // namespace rtgen_sil::internal

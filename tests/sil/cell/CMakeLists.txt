@@ -34,6 +34,7 @@ add_executable(rtgen_sil_cell_tests
   cell_test_support.cpp
   arm_dynamics_test.cpp
   arm_kinematics_test.cpp
+  assembly_test.cpp
   belt_test.cpp
   determinism_test.cpp
   faults_test.cpp

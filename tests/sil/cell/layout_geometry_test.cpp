@@ -41,12 +41,12 @@ class Cell43Geometry : public ::testing::Test {
 
 TEST_F(Cell43Geometry, TaskPosesMeetTheCell) {
   const rtgen_sil::CellLayout& L = cell_->layout();
-  const double half = 0.5 * L.parts.size[2];
+  const double half = 0.5 * L.parts[0].size[2];
   const rtgen_sil::ConveyorLayout& belt = L.conveyors[0];
   const Eigen::Vector3d belt_end(belt.to[0], belt.to[1], belt.top);
   const Eigen::Vector3d dir = (belt_end - Eigen::Vector3d(belt.from[0], belt.from[1], belt.top)).normalized();
   // A part resting against the end stop.
-  const Eigen::Vector3d at_end = belt_end - 0.5 * L.parts.size[0] * dir + half * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d at_end = belt_end - 0.5 * L.parts[0].size[0] * dir + half * Eigen::Vector3d::UnitZ();
   EXPECT_LT((goal("RAgripOnBeltA", kRobotA) - at_end).norm(), 1e-9);
   // RAmoveToBeltA: straight above it.
   const Eigen::Vector3d above = goal("RAmoveToBeltA", kRobotA) - at_end;

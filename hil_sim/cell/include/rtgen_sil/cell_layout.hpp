@@ -108,8 +108,11 @@ struct PlaceLayout {
   double tolerance = 0.01;
 };
 
-/// The parts: boxes lying on a belt at load, the first nearest its end.
+/// One kind of part: boxes lying on a belt at load, the first nearest its end.
+/// The layout's `parts:` is one kind (named "part") or a map of named kinds; a
+/// part's id is the kind's name and its number (part1, part2 ...; A1, B1 ...).
 struct PartsLayout {
+  std::string name = "part";         ///< the kind, prefix of the part ids
   std::size_t count = 0;
   std::array<double, 3> size{0.04, 0.04, 0.04};
   double mass = 0.06;
@@ -117,22 +120,42 @@ struct PartsLayout {
   double first = 0.25;               ///< distance of the first part's centre from the discharge end
   double spacing = 0.2;              ///< between part centres, along the belt
   double friction = 0.8;             ///< Coulomb coefficient of every part contact
+  std::array<double, 3> grip{};      ///< grip point in the part's frame: where a tool takes it, where a place wants it
+};
+
+/// An insertion on a fixture: a part of kind `insert`, held by an arm, whose centre
+/// comes within `tolerance` of the seat of a part of kind `base` lying on `fixture`
+/// is fixed to it; the pair is one assembly (id: name and number, asm1 ...).
+struct AssemblyLayout {
+  std::string name;
+  std::string base;                  ///< part kind lying on the fixture
+  std::string insert;                ///< part kind inserted into it
+  std::string fixture;
+  std::array<double, 3> seat{};      ///< the insert's centre in the base's frame, once inserted
+  std::array<double, 3> grip{};      ///< grip point of the assembly in the base's frame
+  double tolerance = 0.003;          ///< m
 };
 
 enum class SensorKind {
   kPhotocell,  ///< a beam across a belt: 1 = beam free, 0 = a part cuts it
   kWeight,     ///< weight on a fixture: 1 = below `empty_below` (empty), else 0
   kProximity,  ///< in an arm's gripper: 1 = the arm holds a part
+  kForce,      ///< load on a fixture: 1 = above `high_above`, else 0
+  kInsertion,  ///< an assembly's two parts in place: base on its fixture, insert over its seat (or in it)
+  kAssembled,  ///< an assembly lies unlocked on its fixture
 };
 
 struct SensorLayout {
   std::string name;                  ///< the sensor name of tasks.yaml
   SensorKind kind = SensorKind::kProximity;
-  std::string target;                ///< belt, fixture or arm it belongs to
+  std::string target;                ///< belt, fixture, arm or assembly it belongs to
   double from_end = 0.005;           ///< photocell: beam distance from the discharge end
   double height = 0.02;              ///< photocell: beam height above the belt surface
   double empty_below = 0.3;          ///< weight: threshold (N)
-  double filter_s = 0.01;            ///< weight: first-order filter time constant (s)
+  double filter_s = 0.01;            ///< weight, force: first-order filter time constant (s)
+  double high_above = 30.0;          ///< force: threshold (N)
+  double reach = 0.005;              ///< insertion: insert's centre within this of the seat's vertical (m) ...
+  double range = 0.1;                ///< ... and at most this above the seat (m)
 };
 
 /// A whole layout file, as read (paths resolved).
@@ -144,7 +167,8 @@ struct CellLayout {
   std::vector<ConveyorLayout> conveyors;
   std::vector<FixtureLayout> fixtures;
   std::vector<PlaceLayout> places;
-  PartsLayout parts;
+  std::vector<PartsLayout> parts;    ///< the part kinds, in file order
+  std::vector<AssemblyLayout> assemblies;
   std::vector<SensorLayout> sensors;
 };
 

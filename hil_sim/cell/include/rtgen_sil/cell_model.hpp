@@ -68,6 +68,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "rtgen_rt/hal_types.hpp"
@@ -136,6 +137,11 @@ class CellModel {
   ///                  diagnostic, each `file:line:col: error: message [tag]` with
   ///                  the source line and a caret.
   static std::unique_ptr<CellModel> load(const std::filesystem::path& layout_yaml, std::string& error);
+  /// The same from the layout's text, read as if it were the file `as_if_at`:
+  /// that name is in the diagnostics and `tasks:` is relative to its folder.
+  /// Never throws for malformed text (the fuzz target tests/fuzz/cell_layout_fuzz.cpp).
+  static std::unique_ptr<CellModel> load_from_text(std::string_view layout_yaml, const std::filesystem::path& as_if_at,
+                                                   std::string& error);
 
   ~CellModel();
   CellModel(const CellModel&) = delete;

@@ -1,0 +1,2 @@
+rtgen_cell: 1
+tasks: [
