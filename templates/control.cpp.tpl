@@ -26,6 +26,24 @@ rtgen_rt::StepResult OneTickActivity::step(std::uint16_t part, rtgen_rt::Activit
 
 void OneTickActivity::kill(rtgen_rt::ActivityContext& context) { static_cast<void>(context); }
 
+void SamplingProcedureActivity::start(rtgen_rt::ActivityContext& context) {
+  ++starts_;
+  if (hook_ != nullptr) {
+    hook_(context);
+  }
+}
+
+rtgen_rt::StepResult SamplingProcedureActivity::step(std::uint16_t part, rtgen_rt::ActivityContext& context) {
+  static_cast<void>(part);
+  rtgen_rt::SensorSample sample{};
+  if (context.read_sensor(sensor_, sample) && (sample.channel_count > 0U)) {
+    context.publish_sample(condition_, sample.value[0] > 0.5);
+  }
+  return rtgen_rt::StepResult::kRunning;
+}
+
+void SamplingProcedureActivity::kill(rtgen_rt::ActivityContext& context) { static_cast<void>(context); }
+
 bool read_force(rtgen_rt::ActivityContext& context, rtgen_rt::SensorId sensor,
                 rtgen_rt::control::Vec3& force) noexcept {
   rtgen_rt::SensorSample sample{};

@@ -72,6 +72,31 @@ class OneTickActivity final : public rtgen_rt::Activity {
   std::uint32_t starts_ = 0U;
 };
 
+/// The sensor procedure of an expensive condition read from a sensor (report
+/// §3.3.1: its value must be computed, e.g. weighed): each step reads `sensor`
+/// channel 0 and publishes `condition` as a fresh sample (value > 0.5), until
+/// the waiting that started it has the value it waits for and kills it (a
+/// WHEN(NOT c, ...) keeps it sampling while c holds). start() calls the user
+/// hook (set_hook) if any.
+class SamplingProcedureActivity final : public rtgen_rt::Activity {
+ public:
+  using Hook = void (*)(rtgen_rt::ActivityContext& context);
+  SamplingProcedureActivity(rtgen_rt::SensorId sensor, rtgen_rt::ConditionIndex condition) noexcept
+      : sensor_(sensor), condition_(condition) {}
+  void set_hook(Hook hook) noexcept { hook_ = hook; }
+  void start(rtgen_rt::ActivityContext& context) override;
+  rtgen_rt::StepResult step(std::uint16_t part, rtgen_rt::ActivityContext& context) override;
+  void kill(rtgen_rt::ActivityContext& context) override;
+  /// Starts since construction (for tests and diagnostics).
+  std::uint32_t starts() const noexcept { return starts_; }
+
+ private:
+  rtgen_rt::SensorId sensor_;
+  rtgen_rt::ConditionIndex condition_;
+  Hook hook_ = nullptr;
+  std::uint32_t starts_ = 0U;
+};
+
 /// The force channels 0-2 of a force/torque sensor (N, base frame: the force the
 /// environment exerts on the tool, as the HAL's calibration gives it, report
 /// RE.SE.FI.RO). `force` keeps its value when the read fails, the sample has

@@ -109,7 +109,9 @@ tasks:
       task_function: { kind: fixture, action: unlock }
 
   # ---- RobotA -------------------------------------------------------------------
-  RAinit:                           # go to the home posture
+  RAinit:                           # go to the home posture: tool down, on the branch every motion of the
+                                    # cycle reaches inside the joint limits (q = 0.7854 wrist poses drove
+                                    # joint 4 onto its stop on the way to the tool-down poses: SIL run)
     resource: RobotA
     post: [ RAatHome ]
     observers:
@@ -117,7 +119,7 @@ tasks:
     control:
       task_function:
         kind: joint_tracking
-        goal: [0.0, 0.7854, -2.3562, 0.0, 0.7854, 0.0]
+        goal: [-0.3947, 1.047744, -3.258289, 0.0, -0.931047, 2.746892]   # tool down above BeltA's end
       trajectory: { kind: quintic, duration: 4.0 }
       law:
         kind: newton
@@ -296,7 +298,7 @@ tasks:
     control:
       task_function:
         kind: joint_tracking
-        goal: [0.0, 0.7854, -2.3562, 0.0, 0.7854, 0.0]
+        goal: [1.232093, 1.179074, -3.46701, 0.0, -0.853657, -1.9095]    # tool down above the insertion place
       trajectory: { kind: quintic, duration: 4.0 }
       law:
         kind: newton

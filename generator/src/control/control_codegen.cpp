@@ -692,6 +692,9 @@ private:
           members += "  ForceContactActivity " + member + "{" + sensor + ", " + condition + ", " +
                      double_literal(threshold) + "};  // " + where + ", " + what + " " + x.procedure +
                      ": contact when |f| > " + double_literal(threshold) + " N\n";
+        } else if (x.role == ExecRole::Sensor && sensor != "rtgen_rt::kNone" && condition != "rtgen_rt::kNone") {
+          members += "  SamplingProcedureActivity " + member + "{" + sensor + ", " + condition + "};  // " + where +
+                     ", " + what + " " + x.procedure + ": samples its sensor every tick until the waiting has its value\n";
         } else {
           members += "  OneTickActivity " + member + "{" + sensor + ", " + condition + "};  // " + where + ", " +
                      what + " " + x.procedure + " (user code: set_hook)\n";
