@@ -2,7 +2,8 @@
 # SIL bench figures (README "Performance"): the lock-step real-time factor of the
 # §4.3 cell (two PUMA 560 at 1 kHz, ODE + DDS + generated firmware, 3 parts;
 # best and median of RUNS runs) and the DDS round trip of the link on loopback
-# (median, p99). Nothing here is a pass/fail test.
+# (median, p99), and one ODE step of the cell (bench_sil_cell_step). Nothing
+# here is a pass/fail test.
 #
 #   scripts/bench_sil.sh [RUNS]
 set -euo pipefail
@@ -11,7 +12,7 @@ runs=${1:-3}
 build=${RTGEN_BUILD_DIR:-build}
 cmake -S . -B "$build" -G Ninja >/dev/null
 cmake --build "$build" --parallel "$(nproc)" --target rtgen_sil_firmware_cell43_par rtgen_sil_cell_process \
-  bench_sil_link >/dev/null
+  bench_sil_link bench_sil_cell_step >/dev/null
 out=$(mktemp -d)
 factors=()
 for i in $(seq 1 "$runs"); do
@@ -23,4 +24,5 @@ for i in $(seq 1 "$runs"); do
 done
 printf '%s\n' "${factors[@]}" | sort -n | awk '{a[NR]=$1} END {printf "lock-step real-time factor over %d runs: best %.1fx, median %.1fx\n", NR, a[NR], a[int((NR+1)/2)]}'
 RTGEN_SIL_BENCH_DOMAIN=79 "$build/bench/bench_sil_link" --benchmark_counters_tabular=true
+"$build/bench/bench_sil_cell_step"
 rm -rf "$out"
