@@ -20,7 +20,8 @@
 #     (1 cm below its top): the assembly's grip point; its insertion pose
 #     [0.30, 0.40, 0.04] is the storage place, world (0.30, 1.10, 0.71183).
 # BeltB comes from +x (a belt along y = 0.05 from -x would run through RobotA's
-# pedestal). Both arms start at RAinit's / RBinit's goal (the spec's home).
+# pedestal). Both arms start at RAinit's / RBinit's goal (the spec's home: tool down,
+# on the forward branch, as cell43's initial configurations).
 rtgen_cell: 1
 tasks: ../../plans/assembly44/tasks.yaml
 
@@ -34,7 +35,7 @@ physics:
 arms:
   RobotA:
     base: { position: [0.0, 0.0, 0.67183], yaw: 0.0 }
-    initial_q: [0.0, 0.7854, -2.3562, 0.0, 0.7854, 0.0]
+    initial_q: [-0.3947, 1.047744, -3.258289, 0.0, -0.931047, 2.746892]   # RAinit's goal: tool down above BeltA's end
     tool: [0.0, 0.0, 0.0]
     grasp_tolerance: 0.01
     grasp_speed: 0.01
@@ -42,7 +43,7 @@ arms:
     gripper: RAgripper
   RobotB:
     base: { position: [0.0, 0.70, 0.67183], yaw: 0.0 }
-    initial_q: [0.0, 0.7854, -2.3562, 0.0, 0.7854, 0.0]
+    initial_q: [1.232093, 1.179074, -3.46701, 0.0, -0.853657, -1.9095]    # RBinit's goal: tool down above the insertion place
     tool: [0.0, 0.0, 0.0]
     grasp_tolerance: 0.01
     grasp_speed: 0.01

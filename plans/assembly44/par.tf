@@ -10,7 +10,7 @@ PLAN BeltA :    SEQ( BeltAinit ,
 PLAN BeltB :    SEQ( BeltBinit ,
                      WHENEVER( BeltBFree , BeltBcontrol ) ) .
 
-PLAN LeftHand : LOOP( SEQ( LHinit ,
+PLAN LeftHand : LOOP( SEQ( WHEN( LHEmpty , LHinit ) ,
                            WHEN( NOT LHEmpty , LHlocking ) ,
                            WHEN( InPlaceForInsertion , LHinserting ) ,
                            LHunlocking ) ) .

@@ -3,10 +3,16 @@
 // A fixture resource (the §4.4 LeftHand) takes discrete kPosition commands:
 // value < 0.5 locks, >= 0.5 unlocks (the generated LHlocking / LHunlocking write 0
 // and 1), kHold keeps its state. Locking closes the clamp on the free parts lying
-// on the fixture at that moment: each gets a fixed joint to the world whose force
-// is part of the fixture's load (the weight sensor still weighs them). A clamped
-// part cannot be taken by an arm, and a part an arm holds is not clamped.
-// Unlocking opens every clamp of the fixture.
+// on the fixture at that moment. The clamp is self-centring (V-jaws): closing, it
+// first brings each such part to the fixture's axis, upright, its faces square to
+// the jaws (yaw to the nearest quarter turn, half turn for a part that is not
+// square in plan), resting on the top face and at rest — a part A released a
+// little tilted or off the axis by a position-only grasp is then where the
+// insertion expects it (event part_centred, detail: how far it was moved). Then
+// each gets a fixed joint to the world whose force is part of the fixture's load
+// (the weight sensor still weighs them). A clamped part cannot be taken by an arm,
+// and a part an arm holds is not clamped. Unlocking opens every clamp of the
+// fixture; the parts stay where the clamp held them.
 //
 // Insertion (layout `assemblies:`): when an arm holds a part of an assembly's
 // insert kind whose centre comes within the assembly's tolerance of the seat of a
@@ -19,7 +25,9 @@
 // is not simulated: the generated firmware commands nothing for it.
 //
 //===----------------------------------------------------------------------===//
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "cell_model_impl.hpp"
 #include "ode_math.hpp"
@@ -31,6 +39,33 @@ Eigen::Vector3d centre_of(const PartRecord& part) { return from_ode_vector(dBody
 
 Eigen::Vector3d seat_of(const PartRecord& base, const AssemblyLayout& layout) {
   return body_pose(base.body) * Eigen::Vector3d(layout.seat[0], layout.seat[1], layout.seat[2]);
+}
+
+/// The pose the fixture's V-jaws give a part lying on it: centre on the fixture's
+/// (vertical) axis, the part's z up, its bottom on the top face, its yaw the
+/// nearest quarter turn (a square plan) or half turn (any other).
+Eigen::Isometry3d centred_pose(const Eigen::Isometry3d& pose, const FixtureLayout& fixture,
+                               const std::array<double, 3>& size) {
+  const Eigen::Matrix3d& R = pose.linear();
+  // Heading of the part's x axis in the horizontal plane (its y axis if x is nearly vertical).
+  double yaw = 0.0;
+  const Eigen::Vector3d x = R.col(0), y = R.col(1);
+  if (std::hypot(x.x(), x.y()) >= std::hypot(y.x(), y.y())) {
+    yaw = std::atan2(x.y(), x.x());
+  } else {
+    yaw = std::atan2(y.y(), y.x()) - M_PI / 2.0;
+  }
+  const double step = size[0] == size[1] ? M_PI / 2.0 : M_PI;
+  yaw = step * std::round(yaw / step);
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  out.translation() = Eigen::Vector3d(fixture.position[0], fixture.position[1], fixture.position[2] + size[2] / 2.0);
+  return out;
+}
+
+void stop_body(dBodyID body) {
+  dBodySetLinearVel(body, 0.0, 0.0, 0.0);
+  dBodySetAngularVel(body, 0.0, 0.0, 0.0);
 }
 
 }  // namespace
@@ -52,6 +87,7 @@ void CellModelImpl::lock_fixture(std::size_t f) {
   std::string clamped;
   for (PartRecord& part : parts_) {
     if (part.state != PartState::kFree || part.clamp != nullptr || part.location != name) continue;
+    centre_on_fixture(part, f);
     part.clamp = dJointCreateFixed(world_, nullptr);
     dJointAttach(part.clamp, part.body, nullptr);
     dJointSetFixed(part.clamp);
@@ -61,6 +97,32 @@ void CellModelImpl::lock_fixture(std::size_t f) {
     clamped += (clamped.empty() ? "" : " ") + part.id;
   }
   event("fixture_locked", "", name, clamped);
+}
+
+/// The V-jaws close: the part (and the insert of its assembly, fixed to it) is
+/// moved to centred_pose(), at rest. Deterministic: a pose set, no contact dynamics.
+void CellModelImpl::centre_on_fixture(PartRecord& part, std::size_t f) {
+  const FixtureLayout& fixture = spec_.layout.fixtures[f];
+  const Eigen::Isometry3d before = body_pose(part.body);
+  const Eigen::Isometry3d after = centred_pose(before, fixture, spec_.layout.parts[part.kind].size);
+  const Eigen::Isometry3d move = after * before.inverse();
+  set_body_pose(part.body, after);
+  stop_body(part.body);
+  if (part.assembly != kNoIndex) {
+    PartRecord& insert = parts_[assemblies_[part.assembly].insert];
+    if (&insert != &part) {
+      set_body_pose(insert.body, move * body_pose(insert.body));
+      stop_body(insert.body);
+    }
+  }
+  part.still_steps = 0;
+  const double shift = (after.translation() - before.translation()).norm();
+  const double tilt = std::acos(std::clamp(before.linear().col(2).z(), -1.0, 1.0));
+  const double turn = Eigen::AngleAxisd(after.linear() * before.linear().transpose()).angle();
+  char detail[96];
+  std::snprintf(detail, sizeof detail, "moved %.1f mm, tilt %.2f deg, turned %.2f deg", 1000.0 * shift,
+                tilt * 180.0 / M_PI, turn * 180.0 / M_PI);
+  event("part_centred", unit_id(part), fixture.name, detail);
 }
 
 void CellModelImpl::unlock_fixture(std::size_t f) {

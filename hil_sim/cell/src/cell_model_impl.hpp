@@ -202,6 +202,7 @@ class CellModelImpl {
   // cell_assembly.cpp
   void command_fixture(std::size_t fixture, const rtgen_rt::ActuatorCommand& command);
   void lock_fixture(std::size_t fixture);
+  void centre_on_fixture(PartRecord& part, std::size_t fixture);
   void unlock_fixture(std::size_t fixture);
   bool try_insert(std::size_t arm);
   void assemble(std::size_t base, std::size_t insert, std::size_t layout);

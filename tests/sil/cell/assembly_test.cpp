@@ -10,6 +10,8 @@
 //===----------------------------------------------------------------------===//
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdint>
 #include <functional>
 
 #include "cell_test_support.hpp"
@@ -216,3 +218,70 @@ TEST_F(Assembly44Cycle, LockInsertAssembleStore) {
 }
 
 }  // namespace
+
+// The LeftHand's clamp is self-centring (V-jaws): part A released off the axis
+// (here 1.5 cm / 1 cm, as a position-only grasp may) and locked as soon as it is
+// weighed — still bouncing, as the generated WHEN(NOT LHEmpty, LHlocking) does —
+// is brought to the axis, upright, at rest on the top face, and stays there once
+// unlocked (the insertion that follows needs it within 4 mm of the seat).
+TEST_F(Assembly44Cycle, LockCentresThePartOnTheFixtureAxis) {
+  const Eigen::Vector3d axis(0.40, 0.35, 0.74683 + 0.055 / 2.0);  // A's centre, centred on the LeftHand
+  belt_to_end(kBeltA, kBeltAEnd);
+  line(kRobotA, Eigen::Vector3d(0.45, -0.35, 0.02), 1.5, static_cast<int>(kRAProx44));
+  line(kRobotA, Eigen::Vector3d(0.45, -0.35, 0.15), 1.0);
+  line(kRobotA, Eigen::Vector3d(0.415, 0.34, 0.15), 3.0);
+  collect();
+  command_gripper(*cell_, 1.0);
+  ASSERT_GT(step_until(*cell_, 1.0, [&] { return cell_->sensor_value(kLHWeight) < 0.5; }), 0.0);
+  command_discrete(*cell_, kRAgripper, rtgen_rt::CommandMode::kHold, 1.0);
+  const auto centre = [&]() -> Eigen::Vector3d {
+    for (const rtgen_sil::PartStatus& p : cell_->parts()) {
+      if (p.id == "A1") return Eigen::Vector3d(p.position[0], p.position[1], p.position[2]);
+    }
+    return Eigen::Vector3d::Zero();
+  };
+  const Eigen::Vector3d landed = centre();
+  EXPECT_GT(std::hypot(landed.x() - axis.x(), landed.y() - axis.y()), 0.01);  // off the axis
+  ASSERT_EQ(location(*cell_, "A1"), "LeftHand");
+
+  command_discrete(*cell_, kLeftHand, rtgen_rt::CommandMode::kPosition, 0.0);
+  const std::uint64_t locked_at = cell_->tick();
+  std::vector<rtgen_sil::CellEvent> lock_events = cell_->take_events();
+  ASSERT_GE(lock_events.size(), 2U);
+  const rtgen_sil::CellEvent& centred = lock_events[lock_events.size() - 2];
+  EXPECT_EQ(centred.kind, "part_centred");
+  EXPECT_EQ(centred.part, "A1");
+  EXPECT_EQ(centred.where, "LeftHand");
+  EXPECT_EQ(centred.tick, locked_at);
+  EXPECT_EQ(centred.detail.rfind("moved 1", 0), 0U) << centred.detail;  // 1x mm
+  EXPECT_EQ(lock_events.back().kind, "fixture_locked");
+  EXPECT_EQ(lock_events.back().detail, "A1");
+  EXPECT_LT((centre() - axis).norm(), 1e-12);  // at once, exactly
+  steps(500);
+  EXPECT_LT((centre() - axis).norm(), 1e-5);   // held there (the clamp's fixed joint)
+  EXPECT_NEAR(cell_->sensor_raw(kLHWeight), 0.04 * 9.81, 0.01);
+
+  // Unlocked (LHinserting lasts one tick: the generated LHunlocking follows at once,
+  // while RobotA is still on its way down): the part stays where the jaws put it,
+  // and B reaches its seat on the axis.
+  command_discrete(*cell_, kLeftHand, rtgen_rt::CommandMode::kPosition, 1.0);
+  steps(500);
+  EXPECT_LT((centre() - axis).norm(), 1e-5);
+  line(kRobotA, Eigen::Vector3d(0.50, 0.05, 0.10), 3.0);
+  belt_to_end(kBeltB, kBeltBEnd);
+  line(kRobotA, Eigen::Vector3d(0.50, 0.05, 0.02), 1.5, static_cast<int>(kRAProx44));
+  line(kRobotA, Eigen::Vector3d(0.40, 0.35, 0.15), 3.0);
+  EXPECT_EQ(cell_->sensor_value(kLHInsertion), 1.0);
+  line(kRobotA, Eigen::Vector3d(0.40, 0.35, 0.09), 2.0);
+  collect();
+  EXPECT_TRUE(has_event(events_, "part_assembled", "asm1", "LeftHand"));
+  EXPECT_LT((centre() - axis).norm(), 1e-4);  // B's weight on the soft contacts
+
+  // Locking the assembly centres it as one (the insert moves with its base): nothing to do here.
+  command_discrete(*cell_, kLeftHand, rtgen_rt::CommandMode::kPosition, 0.0);
+  lock_events = cell_->take_events();
+  ASSERT_GE(lock_events.size(), 2U);
+  EXPECT_EQ(lock_events[lock_events.size() - 2].kind, "part_centred");
+  EXPECT_EQ(lock_events[lock_events.size() - 2].part, "asm1");
+  EXPECT_EQ(lock_events[lock_events.size() - 2].detail.rfind("moved 0.0 mm", 0), 0U);
+}
