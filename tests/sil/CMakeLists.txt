@@ -24,7 +24,7 @@ endforeach()
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_FOUND AND TARGET rtgen_sil_cell_process)
   set(domain 50)
-  foreach(scenario par_and_cascade lockstep_identical link_delay realtime_clock link_cut sensor_stuck part_missing
+  foreach(scenario par_and_cascade assembly44 lockstep_identical link_delay realtime_clock link_cut sensor_stuck part_missing
                    joint_push obstacle)
     add_test(NAME sil.scenario.${scenario}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sil_scenario.py ${scenario}

@@ -23,7 +23,8 @@ sys.path.insert(0, os.path.join(ROOT, 'hil_sim', 'tools'))
 import sil_log  # noqa: E402
 
 LAYOUT = os.path.join(ROOT, 'hil_sim', 'cells', 'cell43.yaml')
-PLACES = {'BeltA', 'RobotA', 'RobotB', 'LeftHand', 'stored', 'removed'}
+LAYOUT_44 = os.path.join(ROOT, 'hil_sim', 'cells', 'assembly44.yaml')
+PLACES = {'BeltA', 'BeltB', 'RobotA', 'RobotB', 'LeftHand', 'stored', 'removed'}
 DRIVE_TIMEOUT_TICKS = 5
 
 
@@ -37,9 +38,9 @@ class Failures:
         return ok
 
 
-def run(args, app, name, cell_args, failures, expect_status=0):
+def run(args, app, name, cell_args, failures, expect_status=0, layout=LAYOUT):
     log = os.path.join(args.out, name + '.jsonl')
-    command = ['bash', os.path.join(ROOT, 'hil_sim', 'runner', 'sil_run.sh'), args.build, app, LAYOUT,
+    command = ['bash', os.path.join(ROOT, 'hil_sim', 'runner', 'sil_run.sh'), args.build, app, layout,
                str(args.domain), '--log', log, '--quiet'] + cell_args
     print('$ ' + ' '.join(command), flush=True)
     done = subprocess.run(command, cwd=ROOT, stdout=subprocess.PIPE, text=True)
@@ -73,7 +74,8 @@ def final_parts(log):
 def check_nothing_lost(log, failures, name):
     spawned = {r['part'] for r in records(log, 'cell', 'part_spawned')}
     where = {p['part']: p['where'] for p in final_parts(log)}
-    failures.check(spawned and set(where) == spawned, '%s: parts at the end %s, spawned %s' % (
+    assemblies = {part for part in where if part.startswith('asm')}
+    failures.check(spawned and set(where) - assemblies == spawned, '%s: parts at the end %s, spawned %s' % (
         name, sorted(where), sorted(spawned)))
     for part, place in sorted(where.items()):
         failures.check(place in PLACES, '%s: %s ended on %s' % (name, part, place))
@@ -127,6 +129,24 @@ def scenario_par_and_cascade(args, failures):
     with open(par, encoding='utf-8') as a, open(cascade, encoding='utf-8') as b:
         same = a.read().replace('cell43_par', 'APP') == b.read().replace('cell43_cascade', 'APP')
     failures.check(same, 'the PAR and CASCADE runs differ (%s, %s)' % (par, cascade))
+
+
+def scenario_assembly44(args, failures):
+    """Section 4.4, both belts: 2 assemblies stored by each variant; no resource
+    runs two tasks at once; every part accounted for (in an assembly or not)."""
+    for app in ('assembly44_par', 'assembly44_cascade'):
+        log, _ = run(args, app, app + '_2', ['--parts', '2', '--max-sim-s', '120'], failures, layout=LAYOUT_44)
+        failures.check(run_end(log).get('reason') == 'parts_delivered', '%s: run ended by %s' % (
+            app, run_end(log).get('reason')))
+        stored = [r['part'] for r in records(log, 'cell', 'part_stored')]
+        failures.check(len(stored) == 2 and all(p.startswith('asm') for p in stored),
+                       '%s: stored %s, expected 2 assemblies' % (app, stored))
+        assembled = records(log, 'cell', 'part_assembled')
+        failures.check(len(assembled) >= 2, '%s: %d assemblies made' % (app, len(assembled)))
+        overlap = sil_log.check_no_overlap_per_resource(log)
+        failures.check(overlap.ok, '%s: %s' % (app, '; '.join(overlap.problems)))
+        failures.check(not records(log, 'firmware', 'error'), '%s: firmware errors' % app)
+        check_nothing_lost(log, failures, app)
 
 
 def scenario_identical(args, failures):
@@ -196,6 +216,7 @@ def scenario_fault_stops(args, failures, name, faults, condition, before_s=None)
 
 SCENARIOS = {
     'par_and_cascade': scenario_par_and_cascade,
+    'assembly44': scenario_assembly44,
     'lockstep_identical': scenario_identical,
     'link_delay': scenario_link_delay,
     'realtime_clock': scenario_real_time,
