@@ -5,15 +5,18 @@
 #
 #   scripts/sil_demo.sh [APP] [--parts N] [other rtgen_sil_cell options...]
 #
-# APP: cell43_par (default) | cell43_cascade (hil_sim/CMakeLists.txt). Writes
+# APP: cell43_par (default) | cell43_cascade | assembly44_par | assembly44_cascade
+# (hil_sim/CMakeLists.txt; for §4.4, --parts counts assemblies). Writes
 # out/sil/<APP>.jsonl (event log) and out/sil/<APP>_timeline.png.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 app=cell43_par
 if [ $# -gt 0 ] && [[ $1 != --* ]]; then app=$1; shift; fi
 case $app in
-  cell43_*) layout=hil_sim/cells/cell43.yaml ;;
-  *) echo "sil_demo: unknown application $app (cell43_par, cell43_cascade)" >&2; exit 1 ;;
+  cell43_par|cell43_cascade) layout=hil_sim/cells/cell43.yaml ;;
+  assembly44_par|assembly44_cascade) layout=hil_sim/cells/assembly44.yaml ;;
+  *) echo "sil_demo: unknown application $app (cell43_par, cell43_cascade, assembly44_par, assembly44_cascade)" >&2
+     exit 1 ;;
 esac
 parts=3
 args=()
