@@ -13,8 +13,8 @@
 // are stored, when the firmware's application stopped (after a 0.5 s grace),
 // or at --max-sim-s. Writes the JSONL log; prints progress and a summary.
 // Exit: 0 the run ended as it should (parts delivered, or stopped by the
-// plan's own error handling), 1 usage/layout error, 2 DDS error, 3 no firmware,
-// 4 timeout.
+// plan's own error handling), 1 usage/layout error, 2 DDS error, 3 no firmware
+// (none came, or it stopped answering), 4 timeout.
 //
 //===----------------------------------------------------------------------===//
 #include <chrono>
@@ -401,6 +401,7 @@ class SilRun {
     link_.write_state(over);
     print_summary(reason, t);
     if (reason == "bad_fault") return 1;
+    if (reason == "link_lost") return 3;  // the firmware stopped answering: not a controlled end
     return reason == "timeout" ? 4 : 0;
   }
 

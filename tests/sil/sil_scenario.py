@@ -12,6 +12,7 @@ and that no part was lost. Exit status 0 when every assertion holds; the
 failures are printed one per line.
 """
 import argparse
+import collections
 import os
 import re
 import subprocess
@@ -38,6 +39,10 @@ class Failures:
         return ok
 
 
+# One session: its parsed log, the log's path, what the cell process printed.
+Run = collections.namedtuple('Run', 'log path stdout')
+
+
 def run(args, app, name, cell_args, failures, expect_status=0, layout=LAYOUT):
     log = os.path.join(args.out, name + '.jsonl')
     command = ['bash', os.path.join(ROOT, 'hil_sim', 'runner', 'sil_run.sh'), args.build, app, layout,
@@ -47,8 +52,7 @@ def run(args, app, name, cell_args, failures, expect_status=0, layout=LAYOUT):
     print(done.stdout, end='', flush=True)
     failures.check(done.returncode == expect_status, '%s: exit status %d, expected %d' % (
         name, done.returncode, expect_status))
-    run.last_stdout = done.stdout
-    return sil_log.read_log(log), log
+    return Run(sil_log.read_log(log), log, done.stdout)
 
 
 def wall_seconds(stdout):
@@ -112,7 +116,7 @@ def check_stopped_by(log, failures, name, condition, before_s=None):
 
 
 def scenario_parts(args, failures, app):
-    log, path = run(args, app, app + '_3parts', ['--parts', '3', '--max-sim-s', '90'], failures)
+    log, path, _ = run(args, app, app + '_3parts', ['--parts', '3', '--max-sim-s', '90'], failures)
     failures.check(run_end(log).get('reason') == 'parts_delivered', '%s: run ended by %s' % (
         app, run_end(log).get('reason')))
     failures.check(not records(log, 'firmware', 'error'), '%s: firmware errors %s' % (
@@ -135,7 +139,7 @@ def scenario_assembly44(args, failures):
     """Section 4.4, both belts: 2 assemblies stored by each variant; no resource
     runs two tasks at once; every part accounted for (in an assembly or not)."""
     for app in ('assembly44_par', 'assembly44_cascade'):
-        log, _ = run(args, app, app + '_2', ['--parts', '2', '--max-sim-s', '120'], failures, layout=LAYOUT_44)
+        log = run(args, app, app + '_2', ['--parts', '2', '--max-sim-s', '120'], failures, layout=LAYOUT_44).log
         failures.check(run_end(log).get('reason') == 'parts_delivered', '%s: run ended by %s' % (
             app, run_end(log).get('reason')))
         stored = [r['part'] for r in records(log, 'cell', 'part_stored')]
@@ -150,8 +154,8 @@ def scenario_assembly44(args, failures):
 
 
 def scenario_identical(args, failures):
-    _, first = run(args, 'cell43_par', 'lockstep_a', ['--parts', '1'], failures)
-    _, second = run(args, 'cell43_par', 'lockstep_b', ['--parts', '1'], failures)
+    first = run(args, 'cell43_par', 'lockstep_a', ['--parts', '1'], failures).path
+    second = run(args, 'cell43_par', 'lockstep_b', ['--parts', '1'], failures).path
     with open(first, 'rb') as a, open(second, 'rb') as b:
         failures.check(a.read() == b.read(), 'two lock-step runs gave different logs (%s, %s)' % (first, second))
 
@@ -162,15 +166,15 @@ def without_fault_records(path):
 
 
 def scenario_link_delay(args, failures):
-    _, base = run(args, 'cell43_par', 'delay_baseline', ['--parts', '1'], failures)
-    _, delayed = run(args, 'cell43_par', 'delay_300us', ['--parts', '1', '--fault', 'link_delay@2:4:300'], failures)
+    base = run(args, 'cell43_par', 'delay_baseline', ['--parts', '1'], failures).path
+    delayed = run(args, 'cell43_par', 'delay_300us', ['--parts', '1', '--fault', 'link_delay@2:4:300'], failures).path
     failures.check(without_fault_records(base) == without_fault_records(delayed),
                    'a 300 us link delay changed the lock-step run')
 
 
 def scenario_link_cut(args, failures):
     cut_at = 5.0
-    log, _ = run(args, 'cell43_par', 'link_cut', ['--parts', '3', '--fault', 'link_cut@%g:1.5' % cut_at], failures)
+    log = run(args, 'cell43_par', 'link_cut', ['--parts', '3', '--fault', 'link_cut@%g:1.5' % cut_at], failures).log
     brakes = [r for r in records(log, 'cell', 'brakes') if 'last_command_tick' in r]
     cut_tick = int(round(cut_at * 1000))
     failures.check({r['resource'] for r in brakes} == {'RobotA', 'RobotB', 'RAgripper', 'BeltA'},
@@ -192,9 +196,9 @@ def scenario_real_time(args, failures):
     """The free-running clock: 6 s of the cell in about 6 s of wall time, and the
     plan's first steps near the lock-step run's instants: in real time a command
     takes effect a tick or more after its state, so the cell lags a little."""
-    log, _ = run(args, 'cell43_par', 'realtime', ['--clock', 'realtime', '--max-sim-s', '6'], failures,
+    log, _, stdout = run(args, 'cell43_par', 'realtime', ['--clock', 'realtime', '--max-sim-s', '6'], failures,
                  expect_status=4)
-    wall = wall_seconds(run.last_stdout)
+    wall = wall_seconds(stdout)
     failures.check(wall is not None and 5.5 <= wall <= 8.0, 'realtime: 6 s simulated took %s s wall' % wall)
     grips = [r for r in records(log, 'firmware', 'start') if r['task'] == 'RAgripOnBeltA']
     failures.check(grips and abs(grips[0]['t'] - 2.256) <= 0.1,
@@ -208,7 +212,7 @@ def scenario_fault_stops(args, failures, name, faults, condition, before_s=None)
     fault_args = []
     for fault in faults:
         fault_args += ['--fault', fault]
-    log, _ = run(args, 'cell43_par', name, ['--parts', '3'] + fault_args, failures)
+    log = run(args, 'cell43_par', name, ['--parts', '3'] + fault_args, failures).log
     check_stopped_by(log, failures, name, condition, before_s)
     check_nothing_lost(log, failures, name)
     return log
