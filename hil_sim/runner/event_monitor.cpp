@@ -44,6 +44,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "rtgen_sil_monitor: %s\n", error.c_str());
     return 2;
   }
+  if (!link->wait_for_peer(std::chrono::seconds(idle_s))) {
+    std::fprintf(stderr, "rtgen_sil_monitor: no firmware on DDS domain %ld\n", domain);
+    return 3;
+  }
   rtgen_sil::FirmwareNames names;
   if (link->take_firmware_info(names, std::chrono::seconds(idle_s))) {
     std::printf("{\"application\":%s,\"execs\":%zu,\"conditions\":%zu}\n",

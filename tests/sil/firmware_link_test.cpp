@@ -102,6 +102,7 @@ TEST(SilFirmware, LockStepExchangeEventsAndLinkLoss) {
   auto monitor = rtgen_sil::DdsLink::open(kDomain, rtgen_sil::Role::kMonitor, error);
   ASSERT_TRUE(monitor) << error;
   ASSERT_TRUE(link->wait_for_peer(std::chrono::seconds(20)));
+  ASSERT_TRUE(monitor->wait_for_peer(std::chrono::seconds(20)));  // else the boot events may pass it by
   rtgen_sil::FirmwareNames names;
   ASSERT_TRUE(link->take_firmware_info(names, std::chrono::seconds(20)));
   EXPECT_EQ(names.application, "cell43_par");

@@ -82,6 +82,11 @@ bool take_one(dds_entity_t reader, Sample& out) {
   }
 }
 
+bool reader_matched(dds_entity_t reader) {
+  dds_subscription_matched_status_t sub{};
+  return dds_get_subscription_matched_status(reader, &sub) >= 0 && sub.current_count > 0;
+}
+
 bool matched(dds_entity_t writer, dds_entity_t reader) {
   dds_publication_matched_status_t pub{};
   dds_subscription_matched_status_t sub{};
@@ -193,7 +198,7 @@ bool DdsLink::wait_for_peer(std::chrono::milliseconds timeout) {
   const dds_entity_t writer = state_writer_ != 0 ? state_writer_ : command_writer_;
   const dds_entity_t reader = command_reader_ != 0 ? command_reader_ : state_reader_;
   while (std::chrono::steady_clock::now() < deadline) {
-    if (matched(writer, reader)) {
+    if (event_reader_ != 0 ? reader_matched(event_reader_) : matched(writer, reader)) {
       return true;
     }
     dds_sleepfor(DDS_MSECS(2));

@@ -59,7 +59,9 @@ class DdsLink {
   DdsLink& operator=(const DdsLink&) = delete;
 
   /// Waits until the peer's reader and writer of the exchange topics are
-  /// matched (cell: command reader + state writer; firmware: the converse).
+  /// matched (cell: command reader + state writer; firmware: the converse;
+  /// monitor: its event reader has a firmware's writer, so that it sees every
+  /// event written from then on).
   bool wait_for_peer(std::chrono::milliseconds timeout);
 
   // --- cell side --------------------------------------------------------------
