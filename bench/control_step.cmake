@@ -12,5 +12,5 @@ target_sources(bench_${name} PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/control_step_kdl.cpp)
 target_include_directories(bench_${name} PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/model ${orocos_kdl_INCLUDE_DIRS})
-target_link_libraries(bench_${name} PRIVATE rtgen_model_puma560 rtgen_core ${orocos_kdl_LIBRARIES} Eigen3::Eigen)
+target_link_libraries(bench_${name} PRIVATE rtgen_model_puma560 rtgen_generator ${orocos_kdl_LIBRARIES} Eigen3::Eigen)
 target_compile_options(bench_${name} PRIVATE -O2)

@@ -1,7 +1,7 @@
 # Writes OUT, a C++ source holding every template file of DIR (*.tpl) as a raw
 # string, so the emitted code's text lives in templates/ and not in C++ literals.
 set(content "// Generated from templates/ by cmake/EmbedTemplates.cmake. DO NOT EDIT.\n")
-string(APPEND content "#include \"rtgen/backend/templates.hpp\"\n\nnamespace rtgen::templates_detail {\n")
+string(APPEND content "#include \"rtgen/emit/templates.hpp\"\n\nnamespace rtgen::templates_detail {\n")
 string(APPEND content "const TemplateEntry kTemplates[] = {\n")
 file(GLOB IN ${DIR}/*.tpl)
 list(SORT IN)

@@ -1,11 +1,40 @@
-# The rtgen generator: a library (front end, spec loaders, checks, driver) and the
-# `rtgen` executable that wraps it. Tests link the library directly.
+# The rtgen generator: one static library per stage of the pipeline and the `rtgen`
+# executable (driver/) on top. Each stage lives in <stage>/ with its public headers
+# in <stage>/include/rtgen/<stage>/ and its sources (and private headers) in
+# <stage>/src/. A stage sees only the include directories of the stages it links,
+# so an include of a later stage fails to compile (tests/layering checks it).
+#
+#   support                 sources, diagnostics, version
+#   yaml      ← support     strict, located YAML reading (spec loaders, SIL layouts)
+#   frontend  ← support     plan lexer, parser, AST, printer
+#   spec      ← support     task specs and robot models (yaml privately)
+#   check     ← frontend spec   semantic checks of a plan against its spec
+#   ir        ← support     kernel IR, interpreter, netlist, traces
+#   compile   ← check ir    plan → kernel, kernel → circuit
+#   automaton ← ir          explicit automaton, minimisation, export
+#   emit      ← support     generated files, C++ names, templates of the emitted code
+#   backend   ← automaton emit ir   the automaton as C++ (circuit, table), compiled-C++ engine
+#   control   ← emit ir spec        robot models and control laws as C++
+#   driver    ← every stage         the command line
+#
+# PUBLIC where a stage's public headers use the other stage's types, PRIVATE
+# otherwise. rtgen_generator links every stage for tests and tools.
 find_package(yaml-cpp REQUIRED)
 
-# Every .cpp under src/ except the entry point belongs to the library (one concept
-# per file; the globs keep this list from drifting).
-file(GLOB_RECURSE RTGEN_CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
-list(REMOVE_ITEM RTGEN_CORE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/driver/main.cpp)
+function(rtgen_stage_library stage)
+  cmake_parse_arguments(ARG "" "" "PUBLIC;PRIVATE;EXTRA_SOURCES" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/src/*.cpp)
+  list(REMOVE_ITEM sources ${CMAKE_CURRENT_SOURCE_DIR}/driver/src/main.cpp)
+  add_library(rtgen_${stage} STATIC ${sources} ${ARG_EXTRA_SOURCES})
+  target_include_directories(rtgen_${stage} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/include
+                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/src)
+  target_compile_features(rtgen_${stage} PUBLIC cxx_std_20)
+  target_compile_options(rtgen_${stage} PRIVATE ${RTGEN_GENERATOR_WARNINGS})
+  target_link_libraries(rtgen_${stage} PUBLIC ${ARG_PUBLIC} PRIVATE ${ARG_PRIVATE})
+endfunction()
+
+# templates/*.tpl embedded as raw strings, so the emitted code's text lives in
+# templates/ and not in C++ literals.
 file(GLOB RTGEN_TEMPLATE_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/templates/*.tpl)
 set(RTGEN_TEMPLATES_CPP ${CMAKE_CURRENT_BINARY_DIR}/templates_embedded.cpp)
 add_custom_command(
@@ -14,12 +43,26 @@ add_custom_command(
           -P ${PROJECT_SOURCE_DIR}/cmake/EmbedTemplates.cmake
   DEPENDS ${RTGEN_TEMPLATE_FILES} ${PROJECT_SOURCE_DIR}/cmake/EmbedTemplates.cmake
   COMMENT "Embedding templates/*.tpl")
-add_library(rtgen_core ${RTGEN_CORE_SOURCES} ${RTGEN_TEMPLATES_CPP})
-target_include_directories(rtgen_core PUBLIC include)
-target_compile_features(rtgen_core PUBLIC cxx_std_20)
-target_compile_options(rtgen_core PRIVATE ${RTGEN_GENERATOR_WARNINGS})
-target_link_libraries(rtgen_core PUBLIC yaml-cpp)
 
-add_executable(rtgen src/driver/main.cpp)
-target_link_libraries(rtgen PRIVATE rtgen_core)
+rtgen_stage_library(support)
+rtgen_stage_library(yaml PUBLIC rtgen_support yaml-cpp)
+rtgen_stage_library(frontend PUBLIC rtgen_support)
+rtgen_stage_library(spec PUBLIC rtgen_support PRIVATE rtgen_yaml)
+rtgen_stage_library(check PUBLIC rtgen_frontend rtgen_spec)
+rtgen_stage_library(ir PUBLIC rtgen_support)
+rtgen_stage_library(compile PUBLIC rtgen_frontend rtgen_ir rtgen_spec PRIVATE rtgen_check)
+rtgen_stage_library(automaton PUBLIC rtgen_ir)
+rtgen_stage_library(emit PUBLIC rtgen_support EXTRA_SOURCES ${RTGEN_TEMPLATES_CPP})
+rtgen_stage_library(backend PUBLIC rtgen_automaton rtgen_emit rtgen_ir)
+rtgen_stage_library(control PUBLIC rtgen_emit rtgen_ir rtgen_spec)
+rtgen_stage_library(driver PRIVATE rtgen_automaton rtgen_backend rtgen_check rtgen_compile rtgen_control
+                                   rtgen_frontend rtgen_ir rtgen_spec rtgen_support)
+
+add_library(rtgen_generator INTERFACE)
+target_link_libraries(rtgen_generator INTERFACE
+  rtgen_support rtgen_yaml rtgen_frontend rtgen_spec rtgen_check rtgen_ir rtgen_compile
+  rtgen_automaton rtgen_emit rtgen_backend rtgen_control rtgen_driver)
+
+add_executable(rtgen driver/src/main.cpp)
+target_link_libraries(rtgen PRIVATE rtgen_driver)
 target_compile_options(rtgen PRIVATE ${RTGEN_GENERATOR_WARNINGS})

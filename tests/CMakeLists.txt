@@ -5,7 +5,7 @@ include(GoogleTest)
 
 add_library(rtgen_test_support STATIC support/test_support.cpp support/reference_app.cpp support/engines.cpp support/random_traces.cpp support/random_plans.cpp)
 target_include_directories(rtgen_test_support PUBLIC support)
-target_link_libraries(rtgen_test_support PUBLIC rtgen_core GTest::gtest)
+target_link_libraries(rtgen_test_support PUBLIC rtgen_generator GTest::gtest)
 target_compile_definitions(rtgen_test_support PUBLIC RTGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 file(GLOB RTGEN_UNIT_TESTS CONFIGURE_DEPENDS unit/*_test.cpp)
@@ -38,7 +38,7 @@ foreach(target ${RTGEN_FUZZ_TARGETS})
   else()
     add_executable(${target} fuzz/${target}.cpp fuzz/fuzz_replay_main.cpp)
   endif()
-  target_link_libraries(${target} PRIVATE rtgen_core)
+  target_link_libraries(${target} PRIVATE rtgen_generator)
 endforeach()
 if(TARGET rtgen_sil_cell)
   target_link_libraries(cell_layout_fuzz PRIVATE rtgen_sil_cell)
@@ -55,6 +55,9 @@ if(NOT RTGEN_FUZZ)
              COMMAND cell_layout_fuzz ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/cell ${PROJECT_SOURCE_DIR}/hil_sim/cells)
   endif()
 endif()
+
+# The generator's stage libraries see only the stages below them (tests/layering/).
+add_subdirectory(layering)
 
 # target_runtime: execution machine, scheduler, visceral hold (tests/runtime/).
 if(TARGET rtgen_rt AND TARGET rtgen)

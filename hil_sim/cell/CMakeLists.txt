@@ -1,6 +1,6 @@
 # rtgen_sil_cell: the ODE model of a robot cell for the SIL bench
 # (docs/sil-cell.md). Ordinary C++20 with exceptions; reads the task spec and the
-# robot models with the generator's own loaders (rtgen_core) and speaks the HAL
+# robot models with the generator's own loaders (rtgen_spec, rtgen_yaml) and speaks the HAL
 # records of target_runtime (rtgen_rt headers).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
@@ -24,6 +24,6 @@ target_compile_features(rtgen_sil_cell PUBLIC cxx_std_20)
 target_compile_options(rtgen_sil_cell PRIVATE ${RTGEN_GENERATOR_WARNINGS})
 target_link_libraries(rtgen_sil_cell
   PUBLIC rtgen_rt
-  PRIVATE rtgen_core PkgConfig::ODE Eigen3::Eigen yaml-cpp)
+  PRIVATE rtgen_spec rtgen_yaml PkgConfig::ODE Eigen3::Eigen yaml-cpp)
 # For the cell's own tests (tests/sil/cell/), which check the private pieces too.
 set(RTGEN_SIL_CELL_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src CACHE INTERNAL "rtgen_sil_cell private headers")

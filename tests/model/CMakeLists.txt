@@ -17,7 +17,7 @@ add_executable(rtgen_model_tests
 target_include_directories(rtgen_model_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(rtgen_model_tests PRIVATE
   rtgen_model_puma560 rtgen_model_test_arm_standard rtgen_model_test_arm_modified
-  rtgen_core ${orocos_kdl_LIBRARIES} Eigen3::Eigen GTest::gtest_main)
+  rtgen_generator ${orocos_kdl_LIBRARIES} Eigen3::Eigen GTest::gtest_main)
 target_compile_options(rtgen_model_tests PRIVATE ${RTGEN_GENERATOR_WARNINGS})
 target_compile_definitions(rtgen_model_tests PRIVATE
   RTGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -17,7 +17,7 @@
 #include "rtgen/spec/task_model.hpp"
 #include "rtgen/spec/task_model_validation.hpp"
 #include "rtgen/spec/task_spec_loader.hpp"
-#include "rtgen/spec/yaml_reader.hpp"
+#include "rtgen/yaml/yaml_reader.hpp"
 #include "rtgen/support/diagnostics.hpp"
 #include "rtgen/support/source_manager.hpp"
 

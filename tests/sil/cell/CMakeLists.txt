@@ -47,7 +47,7 @@ target_include_directories(rtgen_sil_cell_tests PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR} ${RTGEN_SIL_CELL_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/model
   ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(rtgen_sil_cell_tests PRIVATE
-  rtgen_sil_cell rtgen_sil_cell_test_app rtgen_core ${orocos_kdl_LIBRARIES} Eigen3::Eigen GTest::gtest_main)
+  rtgen_sil_cell rtgen_sil_cell_test_app rtgen_generator ${orocos_kdl_LIBRARIES} Eigen3::Eigen GTest::gtest_main)
 target_compile_options(rtgen_sil_cell_tests PRIVATE ${RTGEN_GENERATOR_WARNINGS})
 target_compile_definitions(rtgen_sil_cell_tests PRIVATE
   RTGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -1,0 +1,150 @@
+//===- driver.cpp - The rtgen command line --------------------------------===//
+#include "rtgen/driver/driver.hpp"
+
+#include <map>
+#include <optional>
+#include <set>
+
+#include "commands.hpp"
+#include "rtgen/version.hpp"
+
+namespace rtgen {
+namespace {
+
+constexpr const char* kUsage =
+    "usage: rtgen <command> [options]\n"
+    "\n"
+    "commands:\n"
+    "  check PLAN.tf --tasks SPEC.yaml [--robots ROBOT.yaml ...] [--werror]\n"
+    "        parse and check a plan with its robot-task spec; exit 0 when clean,\n"
+    "        1 when the inputs have errors (or warnings, with --werror)\n"
+    "  build PLAN.tf --tasks SPEC.yaml -o DIR [--name APP] [--keep kir,netlist] [--strl]\n"
+    "        [--lower-exec] [--automaton [--max-states N] [--svg]] [--backend circuit|table]\n"
+    "        [--control]\n"
+    "        write the generated sources of the application into DIR:\n"
+    "        APP_automaton.{hpp,cpp}; with --keep, the intermediate stages; with\n"
+    "        --strl, APP.strl (Esterel v5; --lower-exec: exec as START/DONE signals);\n"
+    "        with --automaton, the explicit automaton as APP.dot and APP.aut (and\n"
+    "        APP.svg through Graphviz with --svg), at most N states (default 100000);\n"
+    "        --backend table: the automaton as table-driven C++ instead of the circuit;\n"
+    "        --control: also the control laws and their glue, ROBOT_model.{hpp,cpp},\n"
+    "        APP_control.{hpp,cpp} and APP_application.hpp (docs/control-codegen.md)\n"
+    "  trace PLAN.tf --tasks SPEC.yaml --inputs TRACE [--engine interp|circuit|cpp|automaton]\n"
+    "        [--max-states N]\n"
+    "        run a trace (one line of inputs per instant) and print one JSON line per\n"
+    "        instant; the default engine is interp (the reference interpreter)\n"
+    "  model ROBOT.yaml -o DIR\n"
+    "        write the robot's kinematics and dynamics as embedded C++ into DIR:\n"
+    "        ROBOT_model.{hpp,cpp} (docs/robot-model-codegen.md)\n"
+    "  print PLAN.tf\n"
+    "        print the plan in canonical form (the parse-print round trip)\n"
+    "\n"
+    "options:\n"
+    "  -h, --help     this text\n"
+    "  --version      rtgen's version\n";
+
+struct OptionSpec {
+  const char* name;
+  bool takes_values;  // one or more values follow
+};
+
+// Options each command accepts.
+const std::map<std::string, std::vector<OptionSpec>>& command_options() {
+  static const std::map<std::string, std::vector<OptionSpec>> options = {
+      {"check", {{"--tasks", true}, {"--robots", true}, {"--werror", false}}},
+      {"build",
+       {{"--tasks", true}, {"--robots", true}, {"-o", true}, {"--name", true}, {"--keep", true}, {"--strl", false},
+        {"--lower-exec", false}, {"--automaton", false}, {"--max-states", true}, {"--svg", false},
+        {"--backend", true}, {"--control", false}}},
+      {"trace",
+       {{"--tasks", true}, {"--robots", true}, {"--inputs", true}, {"--engine", true}, {"--name", true},
+        {"--max-states", true}}},
+      {"model", {{"-o", true}}},
+      {"print", {}},
+  };
+  return options;
+}
+
+std::optional<CommandLine> parse_command_line(const std::vector<std::string>& args, std::string& error) {
+  CommandLine line;
+  line.command = args.front();
+  const std::vector<OptionSpec>& specs = command_options().at(line.command);
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    const std::string& arg = args[i];
+    if (arg.empty() || arg[0] != '-') {
+      line.positional.push_back(arg);
+      continue;
+    }
+    const OptionSpec* spec = nullptr;
+    for (const OptionSpec& s : specs) {
+      if (arg == s.name) spec = &s;
+    }
+    if (spec == nullptr) {
+      error = "unknown option '" + arg + "' for '" + line.command + "'";
+      return std::nullopt;
+    }
+    std::vector<std::string>& values = line.options[arg];
+    if (!spec->takes_values) continue;
+    const bool many = arg == "--robots";
+    if (i + 1 >= args.size() || args[i + 1].empty() || args[i + 1][0] == '-') {
+      error = arg + " needs a value";
+      return std::nullopt;
+    }
+    values.push_back(args[++i]);
+    while (many && i + 1 < args.size() && !args[i + 1].empty() && args[i + 1][0] != '-') values.push_back(args[++i]);
+  }
+  if (line.positional.size() != 1) {
+    const char* what = line.command == "model" ? "robot file" : "plan file";
+    error = "'" + line.command + "' takes exactly one " + what + ", found " + std::to_string(line.positional.size());
+    return std::nullopt;
+  }
+  line.paths.plan = line.positional.front();
+  if (line.options.count("--tasks")) line.paths.tasks = line.options["--tasks"].back();
+  if (line.options.count("--robots")) line.paths.robots = line.options["--robots"];
+  if (line.command != "print" && line.command != "model" && line.paths.tasks.empty()) {
+    error = "'" + line.command + "' needs --tasks SPEC.yaml";
+    return std::nullopt;
+  }
+  return line;
+}
+
+}  // namespace
+
+std::string CommandLine::value(const std::string& option, const std::string& fallback) const {
+  const auto found = options.find(option);
+  return found == options.end() || found->second.empty() ? fallback : found->second.back();
+}
+
+bool CommandLine::has(const std::string& option) const { return options.count(option) > 0; }
+
+int run_rtgen(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  if (args.empty()) {
+    err << kUsage;
+    return kExitUsage;
+  }
+  if (args.front() == "-h" || args.front() == "--help" || args.front() == "help") {
+    out << kUsage;
+    return kExitOk;
+  }
+  if (args.front() == "--version") {
+    out << "rtgen " << kVersion << "\n";
+    return kExitOk;
+  }
+  if (command_options().count(args.front()) == 0) {
+    err << "rtgen: error: unknown command '" << args.front() << "'\n" << kUsage;
+    return kExitUsage;
+  }
+  std::string error;
+  const std::optional<CommandLine> line = parse_command_line(args, error);
+  if (!line) {
+    err << "rtgen: error: " << error << "\n" << kUsage;
+    return kExitUsage;
+  }
+  if (line->command == "check") return run_check(*line, out, err);
+  if (line->command == "build") return run_build(*line, out, err);
+  if (line->command == "trace") return run_trace(*line, out, err);
+  if (line->command == "model") return run_model(*line, out, err);
+  return run_print(*line, out, err);
+}
+
+}  // namespace rtgen

@@ -1,0 +1,30 @@
+//===- explore_option.hpp - The explicit automaton from the command line -*- C++ -*-===//
+//
+// `build --automaton` and `trace --engine automaton` both explore the compiled
+// netlist's reachable states, capped by `--max-states N` (default 100000).
+//
+//===----------------------------------------------------------------------===//
+#ifndef RTGEN_DRIVER_EXPLORE_OPTION_H_
+#define RTGEN_DRIVER_EXPLORE_OPTION_H_
+
+#include <optional>
+#include <ostream>
+
+#include "commands.hpp"
+#include "compile_application.hpp"
+#include "rtgen/automaton/explicit_automaton.hpp"
+
+namespace rtgen {
+
+/// The exploration caps given on the command line; std::nullopt (and a message on
+/// `err`) when --max-states is not a positive integer.
+std::optional<ExploreOptions> explore_options_from(const CommandLine& line, std::ostream& err);
+
+/// Explores `compiled`; on a cap exceeded prints `rtgen: error: ...` naming the cap
+/// and returns std::nullopt.
+std::optional<ExplicitAutomaton> explore_application(const CompiledApplication& compiled,
+                                                     const ExploreOptions& options, std::ostream& err);
+
+}  // namespace rtgen
+
+#endif  // RTGEN_DRIVER_EXPLORE_OPTION_H_
