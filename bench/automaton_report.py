@@ -14,7 +14,7 @@ import re
 import statistics
 import sys
 
-# Design brief (DESIGN.md "Performance budgets").
+# Targets of docs/design-rules.md ("Performance targets").
 TARGET_TEXT = 4096          # §4.3 reduced PAR: <= 4 KB .text
 TARGET_INSTR = 200          # §4.3 reduced PAR: <= 200 instructions per reaction
 TARGET_RATIO = 1.15         # PAR <= 1.15 x CASCADE

@@ -2,7 +2,7 @@
 #
 # Generates <robot>_model.{hpp,cpp} with the rtgen binary at build time
 # (`rtgen model`, run from the source folder so the traceability comments name the
-# file as given) and compiles them under the embedded flags of DESIGN.md
+# file as given) and compiles them under the embedded flags (docs/design-rules.md)
 # (RTGEN_EMBEDDED_FLAGS, -Werror included, C++17) at -O2 whatever the build type
 # (the level the figures of docs/robot-model-codegen.md are quoted at) into the
 # static library rtgen_model_<robot>; its users include "<robot>_model.hpp". A

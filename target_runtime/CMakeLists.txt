@@ -1,6 +1,6 @@
 # target_runtime: the library the generated code links on the controller
 # (execution machine, scheduler, visceral hold, HAL interface). Embedded rules of
-# DESIGN.md: C++17, no heap, no exceptions, no RTTI; RTGEN_EMBEDDED_FLAGS.
+# docs/design-rules.md: C++17, no heap, no exceptions, no RTTI; RTGEN_EMBEDDED_FLAGS.
 # docs/target-runtime.md describes it.
 file(GLOB RTGEN_RT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 file(GLOB RTGEN_RT_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/rtgen_rt/*.hpp

@@ -1,7 +1,7 @@
 //===- cross_compile_test.cpp - Generated models on a Cortex-M7 -----------===//
 //
 // Compiles every generated model for a Cortex-M7 with a double-precision FPU
-// under the embedded flags of DESIGN.md (warnings are errors), and reports the
+// under the embedded flags (docs/design-rules.md) (warnings are errors), and reports the
 // object's .text size from arm-none-eabi-size. Skipped when the cross compiler
 // is not installed. (The host build of the same sources, with the same flags, is
 // the rtgen_model_<robot> libraries.)

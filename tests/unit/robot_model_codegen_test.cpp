@@ -211,7 +211,7 @@ struct CompiledRobot {
 };
 
 // Writes the robot's code and `main_text` into RTGEN_TEST_TMP/<name> and builds
-// them with the host compiler under the embedded flags of DESIGN.md.
+// them with the host compiler under the embedded flags (docs/design-rules.md).
 CompiledRobot compile_robot(const RobotModel& robot, const std::string& main_text, const std::string& name) {
   CompiledRobot out;
   out.dir = fs::path(RTGEN_TEST_TMP) / name;

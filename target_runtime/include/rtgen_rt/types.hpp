@@ -1,7 +1,7 @@
 //===- types.hpp - Basic types and compile-time limits of target_runtime -===//
 //
 // Part of rtgen's target runtime: the library the generated code links on the
-// controller. Embedded rules (DESIGN.md): C++17, no heap, no exceptions, no RTTI,
+// controller. Embedded rules (docs/design-rules.md): C++17, no heap, no exceptions, no RTTI,
 // fixed-width integers, every loop bounded.
 //
 //===----------------------------------------------------------------------===//

@@ -2,7 +2,7 @@
 //
 // The `cpp` engine: writes the generated automaton and a trace driver into a
 // folder, compiles them with the host compiler under the embedded warning flags
-// of DESIGN.md (-Wall -Wextra -Wpedantic -Wconversion -Werror -fno-exceptions
+// of docs/design-rules.md (-Wall -Wextra -Wpedantic -Wconversion -Werror -fno-exceptions
 // -fno-rtti), and runs traces through the real binary.
 //
 //===----------------------------------------------------------------------===//

@@ -10,7 +10,7 @@
 //   pose.p[0] = t4 * c1 - 0.15005 * s1;          // used once: written inline
 //
 // A comment naming the node's label comes before the first statement of each
-// label (the traceability of DESIGN.md). Parentheses keep the exact evaluation
+// label (the traceability rule of docs/design-rules.md). Parentheses keep the exact evaluation
 // order of the graph, so the compiled code rounds as the graph says.
 //
 //===----------------------------------------------------------------------===//

@@ -4,7 +4,7 @@
 // forward kinematics, geometric Jacobian, gravity torque, mass matrix (full,
 // diagonal, constant at a nominal configuration), Coriolis/centrifugal torque,
 // N = C qd + g, RNEA inverse dynamics and friction of one robot model, as
-// straight-line C++17 in the embedded subset of DESIGN.md with the robot's
+// straight-line C++17 in the embedded subset (docs/design-rules.md) with the robot's
 // constants folded in (docs/robot-model-codegen.md). Same inputs, same bytes.
 //
 //   RobotModelCodegenOptions options;
