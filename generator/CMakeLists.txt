@@ -4,15 +4,15 @@
 # <stage>/src/. A stage sees only the include directories of the stages it links,
 # so an include of a later stage fails to compile (tests/layering checks it).
 #
-#   support                 sources, diagnostics, version
+#   support                 sources, diagnostics, version, shell quoting
 #   yaml      ← support     strict, located YAML reading (spec loaders, SIL layouts)
+#   emit      ← support     generated files, C++ names, templates of the emitted code
 #   frontend  ← support     plan lexer, parser, AST, printer
 #   spec      ← support     task specs and robot models (yaml privately)
-#   check     ← frontend spec   semantic checks of a plan against its spec
+#   check     ← frontend spec   semantic checks of a plan against its spec (emit: C++ names)
 #   ir        ← support     kernel IR, interpreter, netlist, traces
 #   compile   ← check ir    plan → kernel, kernel → circuit
 #   automaton ← ir          explicit automaton, minimisation, export
-#   emit      ← support     generated files, C++ names, templates of the emitted code
 #   backend   ← automaton emit ir   the automaton as C++ (circuit, table), compiled-C++ engine
 #   control   ← emit ir spec        robot models and control laws as C++
 #   driver    ← every stage         the command line
@@ -46,14 +46,27 @@ add_custom_command(
 
 rtgen_stage_library(support)
 rtgen_stage_library(yaml PUBLIC rtgen_support yaml-cpp)
+rtgen_stage_library(emit PUBLIC rtgen_support EXTRA_SOURCES ${RTGEN_TEMPLATES_CPP})
 rtgen_stage_library(frontend PUBLIC rtgen_support)
 rtgen_stage_library(spec PUBLIC rtgen_support PRIVATE rtgen_yaml)
-rtgen_stage_library(check PUBLIC rtgen_frontend rtgen_spec)
+rtgen_stage_library(check PUBLIC rtgen_frontend rtgen_spec PRIVATE rtgen_emit)
 rtgen_stage_library(ir PUBLIC rtgen_support)
 rtgen_stage_library(compile PUBLIC rtgen_frontend rtgen_ir rtgen_spec PRIVATE rtgen_check)
 rtgen_stage_library(automaton PUBLIC rtgen_ir)
-rtgen_stage_library(emit PUBLIC rtgen_support EXTRA_SOURCES ${RTGEN_TEMPLATES_CPP})
 rtgen_stage_library(backend PUBLIC rtgen_automaton rtgen_emit rtgen_ir)
+# `trace --engine cpp` compiles generated code under the same embedded flags as
+# the CMake targets of emitted code: one list, cmake/RtgenWarnings.cmake.
+list(JOIN RTGEN_EMBEDDED_FLAGS " " RTGEN_EMBEDDED_FLAGS_TEXT)
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/backend_config/embedded_flags.hpp CONTENT
+"// Generated from RTGEN_EMBEDDED_FLAGS (cmake/RtgenWarnings.cmake). DO NOT EDIT.
+#ifndef RTGEN_BACKEND_EMBEDDED_FLAGS_H_
+#define RTGEN_BACKEND_EMBEDDED_FLAGS_H_
+namespace rtgen {
+inline constexpr const char* kEmbeddedFlags = \"@RTGEN_EMBEDDED_FLAGS_TEXT@\";
+}  // namespace rtgen
+#endif  // RTGEN_BACKEND_EMBEDDED_FLAGS_H_
+" @ONLY)
+target_include_directories(rtgen_backend PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/backend_config)
 rtgen_stage_library(control PUBLIC rtgen_emit rtgen_ir rtgen_spec)
 rtgen_stage_library(driver PRIVATE rtgen_automaton rtgen_backend rtgen_check rtgen_compile rtgen_control
                                    rtgen_frontend rtgen_ir rtgen_spec rtgen_support)

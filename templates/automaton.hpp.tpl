@@ -23,6 +23,10 @@ enum class Condition : std::uint16_t {
 {{CONDITION_ENUM}}
 };
 inline constexpr std::uint16_t kConditionCount = {{CONDITION_COUNT}};
+/// The array index of an exec instance or a condition (the arrays of Inputs,
+/// Outputs and State are indexed by them).
+constexpr std::uint16_t index_of(Exec x) noexcept { return static_cast<std::uint16_t>(x); }
+constexpr std::uint16_t index_of(Condition c) noexcept { return static_cast<std::uint16_t>(c); }
 {{STATE_SIZE}}
 
 /// Exec instance names ("RAmoveToLH", "RAmoveToLH_2" ...), by Exec.

@@ -45,7 +45,7 @@ const App& fixed_app() {
     if (diags.has_errors()) std::abort();
     App made;
     made.program = rtgen::plan_to_kir(plan, model, "fuzz");
-    made.netlist = *rtgen::kir_to_netlist(made.program, diags, &sources);
+    made.netlist = *rtgen::kir_to_netlist(made.program, diags);
     return made;
   }();
   return app;

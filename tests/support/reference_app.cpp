@@ -62,9 +62,20 @@ std::unique_ptr<CompiledApp> compile_app(const std::string& plan_text, const std
   }
   app->model = std::move(*model);
   app->program = plan_to_kir(*app->plan, app->model, name);
-  app->netlist = kir_to_netlist(app->program, *app->diags, &app->sources);
+  app->netlist = kir_to_netlist(app->program, *app->diags);
   render();
   return app;
+}
+
+std::optional<ExplicitAutomaton> explore(const CompiledApp& app, const ExploreOptions& options, std::string* error) {
+  DiagEngine diags(app.sources);
+  std::optional<ExplicitAutomaton> automaton = explore_automaton(app.program, *app.netlist, options, diags);
+  if (error != nullptr) {
+    std::ostringstream rendered;
+    diags.render(rendered);
+    *error = rendered.str();
+  }
+  return automaton;
 }
 
 }  // namespace rtgen::testing

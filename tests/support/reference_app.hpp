@@ -14,6 +14,7 @@
 #include <string>
 
 #include "rtgen/frontend/plan_ast.hpp"
+#include "rtgen/automaton/explicit_automaton.hpp"
 #include "rtgen/ir/kir.hpp"
 #include "rtgen/ir/netlist.hpp"
 #include "rtgen/spec/task_model.hpp"
@@ -37,6 +38,11 @@ std::string trivial_spec_for(const PlanFile& plan);
 /// Parses, checks and compiles a plan with `spec_yaml`, or with trivial_spec_for() when empty.
 std::unique_ptr<CompiledApp> compile_app(const std::string& plan_text, const std::string& spec_yaml = "",
                                          const std::string& name = "app");
+
+/// explore_automaton() on a compiled test app; on failure the rendered error in
+/// `*error` (when not null).
+std::optional<ExplicitAutomaton> explore(const CompiledApp& app, const ExploreOptions& options = {},
+                                         std::string* error = nullptr);
 
 }  // namespace rtgen::testing
 

@@ -129,8 +129,8 @@ TEST(BuildCommand, StateCapAndBadCapValues) {
   EXPECT_NE(capped.err.find("more than 10 states"), std::string::npos) << capped.err;
   EXPECT_NE(capped.err.find("--max-states"), std::string::npos) << capped.err;
   EXPECT_FALSE(fs::exists(fs::path(dir) / "cell43_par_automaton.cpp")) << "nothing is written on an error";
-  EXPECT_EQ(run(build("cell43/par.tf", dir, {"--automaton", "--max-states", "ten"})).status, kExitInputErrors);
-  EXPECT_EQ(run(build("cell43/par.tf", dir, {"--automaton", "--max-states", "0"})).status, kExitInputErrors);
+  EXPECT_EQ(run(build("cell43/par.tf", dir, {"--automaton", "--max-states", "ten"})).status, kExitUsage);
+  EXPECT_EQ(run(build("cell43/par.tf", dir, {"--automaton", "--max-states", "0"})).status, kExitUsage);
   EXPECT_EQ(run({"build", plan("cell43/par.tf"), "--tasks", plan("cell43/tasks.yaml")}).status, kExitUsage);
 }
 

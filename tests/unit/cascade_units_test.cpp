@@ -19,6 +19,7 @@
 #include "rtgen/backend/netlist_to_cpp.hpp"
 #include "rtgen/compile/kir_to_netlist.hpp"
 #include "rtgen/compile/plan_to_kir.hpp"
+#include "rtgen/emit/cpp_identifier.hpp"
 #include "rtgen/ir/trace_io.hpp"
 #include "test_support.hpp"
 
@@ -57,7 +58,7 @@ InstantInput project(const KirProgram& whole, const Unit& unit, const InstantInp
 std::vector<Unit> compile_units(const testing::CompiledApp& app) {
   std::vector<Unit> units;
   for (KirProgram& program : cascade_units(*app.plan, app.model, "app")) {
-    std::optional<Netlist> netlist = kir_to_netlist(program, *app.diags, &app.sources);
+    std::optional<Netlist> netlist = kir_to_netlist(program, *app.diags);
     EXPECT_TRUE(netlist) << program.name;
     if (!netlist) return {};
     std::vector<ExecId> exec_in_whole;

@@ -119,7 +119,7 @@ void automaton_matches(const testing::CompiledApp& app, const std::string& name,
   ExploreOptions options;
   options.max_states = kMaxTestStates;
   std::string error;
-  const std::optional<ExplicitAutomaton> automaton = explore_automaton(app.program, *app.netlist, options, &error);
+  const std::optional<ExplicitAutomaton> automaton = testing::explore(app, options, &error);
   ASSERT_TRUE(automaton) << name << ": " << error;
   automaton_runs_like(app, *automaton, name, traces, oracle);
 }
@@ -158,7 +158,7 @@ TEST_P(PlansFolder, InterpreterCircuitCompiledCppAndAutomatonAgree) {
   ExploreOptions options;
   options.max_states = kMaxTestStates;
   std::string error;
-  EXPECT_FALSE(explore_automaton(app->program, *app->netlist, options, &error)) << name << " is no longer too large";
+  EXPECT_FALSE(testing::explore(*app, options, &error)) << name << " is no longer too large";
   EXPECT_NE(error.find("states"), std::string::npos) << error;
   const std::string plan = testing::read_text(path);
   const auto reduced = testing::compile_app(plan, "", name + "_reduced");
@@ -207,12 +207,12 @@ TEST(DifferentialTableBackend, TableDrivenCppRunsLikeTheOracle) {
     traces.resize(2000);
     oracle.resize(2000);
     std::string error;
-    const std::optional<ExplicitAutomaton> automaton = explore_automaton(app->program, *app->netlist, {}, &error);
+    const std::optional<ExplicitAutomaton> automaton = testing::explore(*app, {}, &error);
     ASSERT_TRUE(automaton) << cases[i].first << ": " << error;
     CppEmitOptions options;
     options.app = name;
-    const auto files = automaton_to_cpp(app->program, minimize_automaton(*automaton), options, &error);
-    ASSERT_TRUE(files) << error;
+    const auto files = automaton_to_cpp(app->program, minimize_automaton(*automaton), options, *app->diags);
+    ASSERT_TRUE(files);
     EXPECT_NE((*files)[1].text.find("kTransitions["), std::string::npos);
     SCOPED_TRACE(cases[i].first);
     files_match(*app, name, *files, traces, oracle);
@@ -251,7 +251,7 @@ TEST(DifferentialRandomPlans, EnginesAgreeOnRandomPlans) {
     ASSERT_EQ(oracle.size(), traces.size()) << random.plan;
     if (seed % 40 == 0) compiled_matches(*app, name, traces, oracle);
     traces_run += traces.size();
-    const std::optional<ExplicitAutomaton> automaton = explore_automaton(app->program, *app->netlist, random_caps);
+    const std::optional<ExplicitAutomaton> automaton = testing::explore(*app, random_caps);
     if (!automaton) continue;  // random nesting of PARs can explode; the circuit does not
     automaton_runs_like(*app, *automaton, name + ":\n" + random.plan, traces, oracle);
     automaton_traces += traces.size();

@@ -59,7 +59,7 @@ std::unique_ptr<testing::CompiledApp> compile_reference(const std::string& plan)
 
 ExplicitAutomaton explore_or_fail(const testing::CompiledApp& app, const ExploreOptions& options = {}) {
   std::string error;
-  std::optional<ExplicitAutomaton> automaton = explore_automaton(app.program, *app.netlist, options, &error);
+  std::optional<ExplicitAutomaton> automaton = testing::explore(app, options, &error);
   EXPECT_TRUE(automaton) << error;
   return automaton ? std::move(*automaton) : ExplicitAutomaton{};
 }
@@ -485,9 +485,9 @@ TEST(ExplicitAutomatonCaps, TooManyStatesIsAnError) {
   ExploreOptions options;
   options.max_states = 3;
   std::string error;
-  EXPECT_FALSE(explore_automaton(app->program, *app->netlist, options, &error));
+  EXPECT_FALSE(testing::explore(*app, options, &error));
   EXPECT_NE(error.find("max_states"), std::string::npos) << error;
-  EXPECT_FALSE(explore_automaton(app->program, *app->netlist, options, nullptr));
+  EXPECT_FALSE(testing::explore(*app, options));
 }
 
 TEST(ExplicitAutomatonCaps, TooManyTransitionsIsAnError) {
@@ -496,7 +496,7 @@ TEST(ExplicitAutomatonCaps, TooManyTransitionsIsAnError) {
   ExploreOptions options;
   options.max_transitions = 10;
   std::string error;
-  EXPECT_FALSE(explore_automaton(app->program, *app->netlist, options, &error));
+  EXPECT_FALSE(testing::explore(*app, options, &error));
   EXPECT_NE(error.find("max_transitions"), std::string::npos) << error;
 }
 
@@ -506,7 +506,7 @@ TEST(ExplicitAutomatonCaps, TooManyCubesIsAnError) {
   ExploreOptions options;
   options.max_cubes = 10;
   std::string error;
-  EXPECT_FALSE(explore_automaton(app->program, *app->netlist, options, &error));
+  EXPECT_FALSE(testing::explore(*app, options, &error));
   EXPECT_NE(error.find("max_cubes"), std::string::npos) << error;
 }
 
@@ -519,7 +519,7 @@ TEST(ExplicitAutomatonCaps, ExactCapsAreAccepted) {
   options.max_transitions = full.transitions.size();
   options.max_cubes = full.cube_count;
   std::string error;
-  const auto again = explore_automaton(app->program, *app->netlist, options, &error);
+  const auto again = testing::explore(*app, options, &error);
   ASSERT_TRUE(again) << error;
   EXPECT_EQ(again->states.size(), full.states.size());
 }

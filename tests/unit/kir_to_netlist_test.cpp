@@ -42,7 +42,7 @@ TEST(KirToNetlist, NonConstructivePresentIsACausalityCycleAtItsSource) {
   test->origin = f.at(2, 3);
   test->note = "the test of S";
   f.program.body = kir::signal(s, std::move(test));
-  EXPECT_FALSE(kir_to_netlist(f.program, f.diags, &f.sources));
+  EXPECT_FALSE(kir_to_netlist(f.program, f.diags));
   const std::string text = f.rendered();
   EXPECT_NE(text.find("cycle.tf:2:3: error: causality cycle"), std::string::npos) << text;
   EXPECT_NE(text.find("signal S"), std::string::npos) << text;
@@ -55,7 +55,7 @@ TEST(KirToNetlist, SelfJustifyingEmissionIsRejectedToo) {
   const SignalId s = f.program.add_signal("S", SignalKind::Local);
   f.program.body = kir::signal(s, kir::present(s, kir::emit(s), kir::nothing()));
   f.program.body->origin = f.at(1, 1);
-  EXPECT_FALSE(kir_to_netlist(f.program, f.diags, &f.sources));
+  EXPECT_FALSE(kir_to_netlist(f.program, f.diags));
   EXPECT_NE(f.rendered().find("causality cycle"), std::string::npos) << f.rendered();
 }
 
@@ -63,7 +63,7 @@ TEST(KirToNetlist, InstantaneousLoopIsRejectedAtTheLoop) {
   Fixture f;
   f.program.body = kir::loop(kir::nothing());
   f.program.body->origin = f.at(2, 3);
-  EXPECT_FALSE(kir_to_netlist(f.program, f.diags, &f.sources));
+  EXPECT_FALSE(kir_to_netlist(f.program, f.diags));
   EXPECT_NE(f.rendered().find("cycle.tf:2:3: error: kernel loop whose body can terminate in the instant it starts"),
             std::string::npos)
       << f.rendered();
@@ -81,7 +81,7 @@ TEST(KirToNetlist, ReenteredScopeGetsAFreshSignal) {
   body.push_back(kir::pause());
   body.push_back(kir::emit(s));
   f.program.body = kir::loop(kir::signal(s, kir::seq(std::move(body))));
-  const std::optional<Netlist> netlist = kir_to_netlist(f.program, f.diags, &f.sources);
+  const std::optional<Netlist> netlist = kir_to_netlist(f.program, f.diags);
   ASSERT_TRUE(netlist) << f.rendered();
   NetlistSimulator circuit(f.program, *netlist);
   KirInterpreter interpreter(f.program);
@@ -104,7 +104,7 @@ TEST(KirToNetlist, FoldingRemovesWhatNoOneEmits) {
   branch.push_back(kir::pause());
   branch.push_back(kir::present(s, kir::emit(o), kir::nothing()));
   f.program.body = kir::signal(s, kir::seq(std::move(branch)));
-  const std::optional<Netlist> netlist = kir_to_netlist(f.program, f.diags, &f.sources);
+  const std::optional<Netlist> netlist = kir_to_netlist(f.program, f.diags);
   ASSERT_TRUE(netlist) << f.rendered();
   EXPECT_EQ(netlist->signal_wire[o], 0u) << "O can never be emitted: its wire is the constant 0";
 }

@@ -152,7 +152,7 @@ void expect_script(const std::string& plan, const Script& script, const std::str
   ASSERT_EQ(trace->size(), script.size());
 
   std::string explore_error;
-  const std::optional<ExplicitAutomaton> automaton = explore_automaton(app->program, *app->netlist, {}, &explore_error);
+  const std::optional<ExplicitAutomaton> automaton = testing::explore(*app, {}, &explore_error);
   ASSERT_TRUE(automaton) << explore_error;
 
   KirInterpreter interpreter(app->program);
@@ -630,9 +630,9 @@ TEST(Precedence, ASequenceAndTheSameOrderByPrecedencePointsAreTraceEquivalent) {
       " SEQ( BLOCK( a ) , T3 , UNBLOCK( b ) ) ) . END.",
       kSpec, "swapped");
   ASSERT_TRUE(seq->netlist && points->netlist && swapped->netlist) << seq->errors << points->errors << swapped->errors;
-  const auto a = explore_automaton(seq->program, *seq->netlist);
-  const auto b = explore_automaton(points->program, *points->netlist);
-  const auto c = explore_automaton(swapped->program, *swapped->netlist);
+  const auto a = testing::explore(*seq);
+  const auto b = testing::explore(*points);
+  const auto c = testing::explore(*swapped);
   ASSERT_TRUE(a && b && c);
   std::string why;
   EXPECT_TRUE(automata_trace_equivalent(seq->program, *a, points->program, *b, &why)) << why;
@@ -668,7 +668,7 @@ TEST(RobotTask, PreConditionsAreAwaitedBeforeTheControlStarts) {
                                });
 }
 
-// §2.2.6 "the task is stopped when the target point is reached" and DESIGN: a task
+// §2.2.6 "the task is stopped when the target point is reached" and docs/design-rules.md: a task
 // with post-conditions ends when they hold, its control call is then killed.
 TEST(RobotTask, PostConditionsEndTheTaskAndKillItsControl) {
   expect_script("SEQ( Tpost , T1 ) . END.", {

@@ -35,41 +35,41 @@ std::string state_key(const std::vector<std::uint8_t>& registers) {
 
 class Explorer {
 public:
-  Explorer(const KirProgram& program, const Netlist& netlist, const ExploreOptions& options)
-      : program_(program), netlist_(netlist), options_(options), simulator_(program, netlist) {}
+  Explorer(const KirProgram& program, const Netlist& netlist, const ExploreOptions& options, DiagEngine& diags)
+      : program_(program), netlist_(netlist), options_(options), diags_(diags), simulator_(program, netlist) {}
 
-  std::optional<ExplicitAutomaton> run(std::string* error) {
-    if (!setup(error)) return std::nullopt;
+  std::optional<ExplicitAutomaton> run() {
+    if (!setup()) return std::nullopt;
     simulator_.reset();
     const std::vector<std::uint8_t> initial = simulator_.registers();
     automaton_.initial = add_state(initial);
     for (std::uint32_t s = 0; s < automaton_.states.size(); ++s) {
       if (automaton_.states.size() > options_.max_states) {
-        return fail(error, "the automaton has more than " + std::to_string(options_.max_states) +
-                               " states (ExploreOptions::max_states)");
+        return fail("the automaton has more than " + std::to_string(options_.max_states) +
+                               " states (the state cap: rtgen --max-states N, ExploreOptions::max_states)");
       }
-      if (!explore_state(s, error)) return std::nullopt;
+      if (!explore_state(s)) return std::nullopt;
     }
     if (automaton_.states.size() > options_.max_states) {
-      return fail(error, "the automaton has more than " + std::to_string(options_.max_states) +
-                             " states (ExploreOptions::max_states)");
+      return fail("the automaton has more than " + std::to_string(options_.max_states) +
+                             " states (the state cap: rtgen --max-states N, ExploreOptions::max_states)");
     }
     automaton_.first_transition.push_back(static_cast<std::uint32_t>(automaton_.transitions.size()));
     return std::move(automaton_);
   }
 
 private:
-  std::nullopt_t fail(std::string* error, const std::string& message) {
-    if (error) *error = message;
+  std::nullopt_t fail(const std::string& message) {
+    diags_.error("automaton", program_.body ? program_.body->origin : SourceRange{}, "explicit automaton: " + message);
     return std::nullopt;
   }
 
   // --- the input variables ---------------------------------------------------
 
-  bool setup(std::string* error) {
+  bool setup() {
     if (netlist_.signal_wire.size() < program_.signals.size() || netlist_.exec_start.size() < program_.execs.size() ||
         netlist_.exec_kill.size() < program_.execs.size()) {
-      fail(error, "the netlist does not match the program (interface sizes differ)");
+      fail("the netlist does not match the program (interface sizes differ)");
       return false;
     }
     std::vector<bool> live_signal(program_.signals.size(), false);
@@ -101,7 +101,7 @@ private:
       vars.push_back({InputVarKind::Done, x, "DONE_" + program_.execs[x].instance});
     }
     if (vars.size() >= DecisionNode::kLeafBit) {
-      fail(error, "too many input variables");
+      fail("too many input variables");
       return false;
     }
 
@@ -113,7 +113,7 @@ private:
     }
     for (std::uint32_t x = 0; x < program_.execs.size(); ++x) {
       if (done_var[x] != kNoVar && automaton_.exec_register[x] == kNoId) {
-        fail(error, "exec " + program_.execs[x].instance + " reads DONE but has no register");
+        fail("exec " + program_.execs[x].instance + " reads DONE but has no register");
         return false;
       }
     }
@@ -157,7 +157,7 @@ private:
 
   // --- one state ---------------------------------------------------------------
 
-  bool explore_state(std::uint32_t s, std::string* error) {
+  bool explore_state(std::uint32_t s) {
     state_ = automaton_.states[s];
     state_index_ = s;
     automaton_.first_transition.push_back(static_cast<std::uint32_t>(automaton_.transitions.size()));
@@ -173,7 +173,7 @@ private:
         ++enumerated_;
       }
     }
-    std::optional<std::uint32_t> root = grow(0, error);
+    std::optional<std::uint32_t> root = grow(0);
     if (!root) return false;
     automaton_.decision_root.push_back(*root);
     return true;
@@ -182,15 +182,15 @@ private:
   /// Grows the subtree of the current partial assignment; returns its reference.
   /// Only the gates unknown at the parent can change (three-valued evaluation is
   /// monotonic), so each level re-evaluates just those, in evaluation order.
-  std::optional<std::uint32_t> grow(std::size_t depth, std::string* error) {
+  std::optional<std::uint32_t> grow(std::size_t depth) {
     evaluate(depth == 0 ? netlist_.order : unknown_[depth - 1], unknown_[depth]);
     const std::uint32_t var = split_variable();
-    if (var == kNoVar) return leaf(error);
+    if (var == kNoVar) return leaf();
     const std::uint32_t node = static_cast<std::uint32_t>(automaton_.decision_nodes.size());
     automaton_.decision_nodes.push_back({var, {0, 0}});
     for (std::uint8_t value = 0; value < 2; ++value) {
       assignment_[var] = value;
-      const std::optional<std::uint32_t> child = grow(depth + 1, error);
+      const std::optional<std::uint32_t> child = grow(depth + 1);
       if (!child) return std::nullopt;
       automaton_.decision_nodes[node].next[value] = *child;
     }
@@ -268,9 +268,9 @@ private:
     return best;
   }
 
-  std::optional<std::uint32_t> leaf(std::string* error) {
+  std::optional<std::uint32_t> leaf() {
     if (++automaton_.cube_count > options_.max_cubes) {
-      fail(error, "the automaton needs more than " + std::to_string(options_.max_cubes) +
+      fail("the automaton needs more than " + std::to_string(options_.max_cubes) +
                       " input cubes (ExploreOptions::max_cubes)");
       return std::nullopt;
     }
@@ -304,7 +304,7 @@ private:
     }
     for (std::size_t r = 0; r < netlist_.registers.size() && agree; ++r) agree = tern_[netlist_.registers[r].next] == next[r];
     if (!agree) {
-      fail(error, "internal error: three-valued evaluation disagrees with the simulator in state s" +
+      fail("internal error: three-valued evaluation disagrees with the simulator in state s" +
                       std::to_string(state_index_));
       return std::nullopt;
     }
@@ -325,14 +325,14 @@ private:
       return found->second | DecisionNode::kLeafBit;
     }
     if (automaton_.transitions.size() >= options_.max_transitions) {
-      fail(error, "the automaton has more than " + std::to_string(options_.max_transitions) +
+      fail("the automaton has more than " + std::to_string(options_.max_transitions) +
                       " transitions (ExploreOptions::max_transitions)");
       return std::nullopt;
     }
     const std::vector<std::uint8_t> next_copy = next;
     if (index_.find(state_key(next_copy)) == index_.end() && automaton_.states.size() >= options_.max_states) {
-      fail(error, "the automaton has more than " + std::to_string(options_.max_states) +
-                      " states (ExploreOptions::max_states)");
+      fail("the automaton has more than " + std::to_string(options_.max_states) +
+                      " states (the state cap: rtgen --max-states N, ExploreOptions::max_states)");
       return std::nullopt;
     }
     AutomatonTransition t;
@@ -357,6 +357,7 @@ private:
   const KirProgram& program_;
   const Netlist& netlist_;
   const ExploreOptions& options_;
+  DiagEngine& diags_;
   NetlistSimulator simulator_;
   ExplicitAutomaton automaton_;
   std::unordered_map<std::string, std::uint32_t> index_;  // register vector -> state
@@ -407,9 +408,9 @@ InstantOutput ExplicitAutomaton::output_of(const KirProgram& program, const Auto
 }
 
 std::optional<ExplicitAutomaton> explore_automaton(const KirProgram& program, const Netlist& netlist,
-                                                   const ExploreOptions& options, std::string* error) {
-  Explorer explorer(program, netlist, options);
-  return explorer.run(error);
+                                                   const ExploreOptions& options, DiagEngine& diags) {
+  Explorer explorer(program, netlist, options, diags);
+  return explorer.run();
 }
 
 }  // namespace rtgen

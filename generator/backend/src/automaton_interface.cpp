@@ -56,20 +56,29 @@ std::map<std::string, std::string> automaton_interface_values(const KirProgram& 
 
 std::string condition_value_resets(const KirProgram& program) {
   std::string out;
-  for (std::size_t c = 0; c < std::max<std::size_t>(program.conditions.size(), 1); ++c) {
-    out += "  state.value[" + std::to_string(c) + "] = false;\n";
+  for (std::size_t c = 0; c < program.conditions.size(); ++c) {
+    out += "  state.value[" + condition_index(program, c) + "] = false;\n";
   }
+  if (program.conditions.empty()) out += "  state.value[0] = false;\n";
   return out;
 }
 
 std::string condition_value_updates(const KirProgram& program) {
   std::string out = "  // Condition values: a new value replaces the last one.\n";
   for (std::size_t c = 0; c < program.conditions.size(); ++c) {
-    const std::string i = std::to_string(c);
+    const std::string i = condition_index(program, c);
     out += "  if (in.value_present[" + i + "]) {\n    state.value[" + i + "] = in.value[" + i + "];\n  }\n";
   }
   if (program.conditions.empty()) out += "  static_cast<void>(in.value_present);\n  static_cast<void>(in.value);\n";
   return out;
+}
+
+std::string exec_index(const KirProgram& program, std::size_t x) {
+  return "index_of(Exec::" + cpp_identifier(program.execs[x].instance) + ")";
+}
+
+std::string condition_index(const KirProgram& program, std::size_t c) {
+  return "index_of(Condition::" + cpp_identifier(program.conditions[c].name) + ")";
 }
 
 std::string array_size(std::size_t n) { return std::to_string(std::max<std::size_t>(n, 1)); }

@@ -28,6 +28,12 @@ std::string condition_value_resets(const KirProgram& program);
 /// First statements of react(): a new condition value replaces the last one.
 std::string condition_value_updates(const KirProgram& program);
 
+/// `index_of(Exec::<instance>)`: the array index of exec `x` as the emitted code
+/// writes it, so react() names what it reads and writes.
+std::string exec_index(const KirProgram& program, std::size_t x);
+/// `index_of(Condition::<name>)`: the array index of condition `c`.
+std::string condition_index(const KirProgram& program, std::size_t c);
+
 /// max(n, 1) as text: C++ arrays cannot be empty.
 std::string array_size(std::size_t n);
 

@@ -18,11 +18,13 @@ public:
   TableEmitter(const KirProgram& program, const ExplicitAutomaton& automaton, const CppEmitOptions& options)
       : program_(program), automaton_(automaton), options_(options) {}
 
-  std::optional<std::vector<GeneratedFile>> run(std::string* error) {
+  std::optional<std::vector<GeneratedFile>> run(DiagEngine& diags) {
     const std::size_t largest = std::max(automaton_.decision_nodes.size(), automaton_.transitions.size());
     if (largest > kMax32 || automaton_.states.size() > 0xffffu) {
-      if (error) *error = "the automaton is too large for its tables (" + std::to_string(automaton_.states.size()) +
-                          " states, " + std::to_string(automaton_.transitions.size()) + " transitions)";
+      diags.error("table-backend", program_.body ? program_.body->origin : SourceRange{},
+                  "--backend table: the automaton is too large for its tables (" +
+                      std::to_string(automaton_.states.size()) + " states, " +
+                      std::to_string(automaton_.transitions.size()) + " transitions); use the circuit backend");
       return std::nullopt;
     }
     wide_ = largest > kMax16;
@@ -121,7 +123,7 @@ private:
 
   std::string signal_presence(SignalId signal) const {
     for (std::size_t c = 0; c < program_.conditions.size(); ++c) {
-      if (program_.conditions[c].presence == signal) return "in.value_present[" + std::to_string(c) + "]";
+      if (program_.conditions[c].presence == signal) return "in.value_present[" + condition_index(program_, c) + "]";
     }
     return "in.stop";
   }
@@ -133,8 +135,8 @@ private:
       std::string value;
       switch (var.kind) {
         case InputVarKind::Signal: value = signal_presence(var.index); break;
-        case InputVarKind::Value: value = "state.value[" + std::to_string(var.index) + "]"; break;
-        case InputVarKind::Done: value = "in.done[" + std::to_string(var.index) + "]"; break;
+        case InputVarKind::Value: value = "state.value[" + condition_index(program_, var.index) + "]"; break;
+        case InputVarKind::Done: value = "in.done[" + exec_index(program_, var.index) + "]"; break;
       }
       out += "  variable[" + std::to_string(v) + "] = " + value + ";  // " + var.name + "\n";
     }
@@ -152,8 +154,8 @@ private:
 
 std::optional<std::vector<GeneratedFile>> automaton_to_cpp(const KirProgram& program,
                                                            const ExplicitAutomaton& automaton,
-                                                           const CppEmitOptions& options, std::string* error) {
-  return TableEmitter(program, automaton, options).run(error);
+                                                           const CppEmitOptions& options, DiagEngine& diags) {
+  return TableEmitter(program, automaton, options).run(diags);
 }
 
 }  // namespace rtgen

@@ -7,8 +7,10 @@
 #include <fstream>
 #include <sstream>
 
+#include "embedded_flags.hpp"
 #include "rtgen/emit/cpp_identifier.hpp"
 #include "rtgen/emit/templates.hpp"
+#include "rtgen/support/shell_command.hpp"
 
 namespace rtgen {
 namespace {
@@ -26,12 +28,6 @@ std::string read_file(const fs::path& path) {
   std::ostringstream buffer;
   buffer << in.rdbuf();
   return buffer.str();
-}
-
-std::string shell_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
 }
 
 }  // namespace
@@ -66,7 +62,7 @@ CompiledCppEngine::CompiledCppEngine(const KirProgram& program, const std::vecto
   }
   binary_ = (fs::path(work_dir_) / "trace_driver").string();
   const std::string command = "cd " + shell_quote(work_dir_) + " && " + host_cxx() +
-                              " -std=c++17 -O1 -Wall -Wextra -Wpedantic -Wconversion -Werror -fno-exceptions -fno-rtti" +
+                              " -std=c++17 -O1 " + kEmbeddedFlags +
                               units + " trace_driver.cpp -o trace_driver > compile.log 2>&1";
   if (std::system(command.c_str()) != 0) {
     error_ = "the generated code does not compile:\n" + read_file(fs::path(work_dir_) / "compile.log");

@@ -160,10 +160,10 @@ private:
       case GateOp::Const1: return "true";
       case GateOp::Input: {
         const ConditionId c = presence_condition_[gate.index];
-        return c != kNoId ? "in.value_present[" + std::to_string(c) + "]" : std::string("in.stop");
+        return c != kNoId ? "in.value_present[" + condition_index(program_, c) + "]" : std::string("in.stop");
       }
-      case GateOp::Value: return "state.value[" + std::to_string(gate.index) + "]";
-      case GateOp::Done: return "in.done[" + std::to_string(gate.index) + "]";
+      case GateOp::Value: return "state.value[" + condition_index(program_, gate.index) + "]";
+      case GateOp::Done: return "in.done[" + exec_index(program_, gate.index) + "]";
       case GateOp::Reg: return "state.reg[" + std::to_string(gate.index) + "]";
       case GateOp::Not: return "!" + operand(gate.ins[0]);
       case GateOp::And:
@@ -202,8 +202,8 @@ private:
     }
     out += "  // Outputs of the instant.\n";
     for (std::size_t x = 0; x < program_.execs.size(); ++x) {
-      out += "  out.start[" + std::to_string(x) + "] = " + operand(netlist_.exec_start[x]) + ";\n";
-      out += "  out.kill[" + std::to_string(x) + "] = " + operand(netlist_.exec_kill[x]) + ";\n";
+      out += "  out.start[" + exec_index(program_, x) + "] = " + operand(netlist_.exec_start[x]) + ";\n";
+      out += "  out.kill[" + exec_index(program_, x) + "] = " + operand(netlist_.exec_kill[x]) + ";\n";
     }
     if (program_.execs.empty()) out += "  out.start[0] = false;\n  out.kill[0] = false;\n";
     const SignalId error = program_.find_interface_signal("ERROR");

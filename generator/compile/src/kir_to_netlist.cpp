@@ -49,8 +49,8 @@ struct Context {
 
 class Compiler {
 public:
-  Compiler(const KirProgram& program, DiagEngine& diags, const SourceManager* sources)
-      : program_(program), diags_(diags), sources_(sources) {
+  Compiler(const KirProgram& program, DiagEngine& diags)
+      : program_(program), diags_(diags) {
     signal_env_.assign(program.signals.size(), 0);
   }
 
@@ -415,7 +415,6 @@ private:
 
   const KirProgram& program_;
   DiagEngine& diags_;
-  const SourceManager* sources_;
   NetlistBuilder builder_;
   std::map<const KirNode*, std::uint32_t> register_of_;
   std::map<const KirNode*, Wire> selected_;
@@ -427,8 +426,8 @@ private:
 
 }  // namespace
 
-std::optional<Netlist> kir_to_netlist(const KirProgram& program, DiagEngine& diags, const SourceManager* sources) {
-  return Compiler(program, diags, sources).run();
+std::optional<Netlist> kir_to_netlist(const KirProgram& program, DiagEngine& diags) {
+  return Compiler(program, diags).run();
 }
 
 }  // namespace rtgen

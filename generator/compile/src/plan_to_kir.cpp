@@ -12,6 +12,7 @@
 #include "rtgen/compile/plan_to_kir.hpp"
 
 #include <map>
+#include <set>
 
 #include "rtgen/check/expanded_plan.hpp"
 
@@ -516,13 +517,24 @@ private:
     return note(kir::trap(handled, seq(std::move(guard), kir::exit(fatal_))), node.range, "FATAL-ERROR");
   }
 
+  // A procedure called once names its instance; one called from several places
+  // numbers them _1, _2 ..., skipping a number whose name another procedure has.
   void name_exec_instances() {
     std::map<std::string, int> count;
     for (const KirExec& exec : program_.execs) ++count[exec.procedure];
-    std::map<std::string, int> seen;
+    std::set<std::string> taken;
+    for (const auto& [procedure, calls] : count) {
+      if (calls == 1) taken.insert(procedure);
+    }
+    std::map<std::string, int> last_number;
     for (KirExec& exec : program_.execs) {
-      exec.instance = count[exec.procedure] == 1 ? exec.procedure
-                                                 : exec.procedure + "_" + std::to_string(++seen[exec.procedure]);
+      if (count[exec.procedure] == 1) {
+        exec.instance = exec.procedure;
+        continue;
+      }
+      do {
+        exec.instance = exec.procedure + "_" + std::to_string(++last_number[exec.procedure]);
+      } while (!taken.insert(exec.instance).second);
     }
   }
 

@@ -8,8 +8,10 @@
 #define RTGEN_DRIVER_COMPILE_APPLICATION_H_
 
 #include <optional>
+#include <ostream>
 #include <string>
 
+#include "commands.hpp"
 #include "load_inputs.hpp"
 #include "rtgen/ir/kir.hpp"
 #include "rtgen/ir/netlist.hpp"
@@ -32,6 +34,18 @@ struct CompiledApplication {
 
 std::optional<CompiledApplication> compile_application(const Application& app, const std::string& name,
                                                        const SourceManager& sources, DiagEngine& diags);
+
+/// What `build` and `trace` start from: the inputs loaded, checked and compiled.
+struct LoadedApplication {
+  std::string name;  ///< --name, or <folder>_<variant>
+  Application app;
+  CompiledApplication compiled;
+};
+
+/// load_application() then compile_application() for the inputs of `line`, with
+/// the diagnostics flushed to `err`; std::nullopt when either reported an error.
+std::optional<LoadedApplication> load_and_compile(const CommandLine& line, SourceManager& sources, DiagEngine& diags,
+                                                  std::ostream& err);
 
 }  // namespace rtgen
 

@@ -21,14 +21,8 @@ std::optional<ExploreOptions> explore_options_from(const CommandLine& line, std:
 }
 
 std::optional<ExplicitAutomaton> explore_application(const CompiledApplication& compiled,
-                                                     const ExploreOptions& options, std::ostream& err) {
-  std::string why;
-  std::optional<ExplicitAutomaton> automaton = explore_automaton(compiled.program, compiled.netlist, options, &why);
-  if (!automaton) {
-    err << "rtgen: error: explicit automaton: " << why << "\n";
-    if (why.find("states") != std::string::npos) err << "rtgen: note: raise the cap with --max-states N\n";
-  }
-  return automaton;
+                                                     const ExploreOptions& options, DiagEngine& diags) {
+  return explore_automaton(compiled.program, compiled.netlist, options, diags);
 }
 
 }  // namespace rtgen

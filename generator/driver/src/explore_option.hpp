@@ -16,14 +16,14 @@
 
 namespace rtgen {
 
-/// The exploration caps given on the command line; std::nullopt (and a message on
-/// `err`) when --max-states is not a positive integer.
+/// The exploration caps given on the command line; std::nullopt (and a usage
+/// message on `err`) when --max-states is not a positive integer.
 std::optional<ExploreOptions> explore_options_from(const CommandLine& line, std::ostream& err);
 
-/// Explores `compiled`; on a cap exceeded prints `rtgen: error: ...` naming the cap
-/// and returns std::nullopt.
+/// Explores `compiled`; on a cap exceeded reports the error to `diags` and
+/// returns std::nullopt.
 std::optional<ExplicitAutomaton> explore_application(const CompiledApplication& compiled,
-                                                     const ExploreOptions& options, std::ostream& err);
+                                                     const ExploreOptions& options, DiagEngine& diags);
 
 }  // namespace rtgen
 

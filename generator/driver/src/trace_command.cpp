@@ -32,29 +32,22 @@ int run_trace(const CommandLine& line, std::ostream& out, std::ostream& err) {
   }
   SourceManager sources;
   DiagEngine diags(sources);
-  const std::optional<Application> app = load_application(line.paths, sources, diags);
-  if (!app) {
-    diags.render(err);
-    return kExitInputErrors;
-  }
-  const std::string name = application_name(line);
-  std::optional<CompiledApplication> compiled = compile_application(*app, name, sources, diags);
-  if (!compiled) {
-    diags.render(err);
-    return kExitInputErrors;
-  }
+  std::optional<LoadedApplication> loaded = load_and_compile(line, sources, diags, err);
+  if (!loaded) return kExitInputErrors;
+  const std::string& name = loaded->name;
+  const CompiledApplication& compiled = loaded->compiled;
   const std::optional<FileId> trace_file = sources.load_file(line.value("--inputs"));
   if (!trace_file) {
     err << "rtgen: error: cannot read trace '" << line.value("--inputs") << "'\n";
     return kExitInputErrors;
   }
-  const std::optional<std::vector<TraceInstant>> trace = read_trace(compiled->program, sources, *trace_file, diags);
-  diags.render(err);
+  const std::optional<std::vector<TraceInstant>> trace = read_trace(compiled.program, sources, *trace_file, diags);
+  diags.flush(err);
   if (!trace) return kExitInputErrors;
 
   std::vector<InstantOutput> outputs;
   if (engine == "interp") {
-    KirInterpreter interpreter(compiled->program);
+    KirInterpreter interpreter(compiled.program);
     for (const TraceInstant& instant : *trace) {
       outputs.push_back(interpreter.react(instant.input));
       if (!interpreter.error().empty()) {
@@ -63,22 +56,23 @@ int run_trace(const CommandLine& line, std::ostream& out, std::ostream& err) {
       }
     }
   } else if (engine == "circuit") {
-    NetlistSimulator simulator(compiled->program, compiled->netlist);
+    NetlistSimulator simulator(compiled.program, compiled.netlist);
     outputs = run_in_process(simulator, *trace);
   } else if (engine == "automaton") {
     const std::optional<ExploreOptions> options = explore_options_from(line, err);
     if (!options) return kExitUsage;
-    const std::optional<ExplicitAutomaton> automaton = explore_application(*compiled, *options, err);
+    const std::optional<ExplicitAutomaton> automaton = explore_application(compiled, *options, diags);
+    diags.flush(err);
     if (!automaton) return kExitInputErrors;
-    AutomatonEngine engine_run(compiled->program, *automaton);
+    AutomatonEngine engine_run(compiled.program, *automaton);
     outputs = run_in_process(engine_run, *trace);
   } else {
     CppEmitOptions options;
     options.app = name;
     options.provenance = line.paths.plan;
-    const std::vector<GeneratedFile> files = netlist_to_cpp(compiled->program, compiled->netlist, sources, options);
+    const std::vector<GeneratedFile> files = netlist_to_cpp(compiled.program, compiled.netlist, sources, options);
     const std::string work = (std::filesystem::temp_directory_path() / ("rtgen-trace-" + name)).string();
-    CompiledCppEngine cpp(compiled->program, files, name, work);
+    CompiledCppEngine cpp(compiled.program, files, name, work);
     if (!cpp.ok()) {
       err << "rtgen: error: " << cpp.error() << "\n";
       return kExitInternal;
@@ -93,7 +87,7 @@ int run_trace(const CommandLine& line, std::ostream& out, std::ostream& err) {
     outputs = results->front();
   }
   for (std::size_t i = 0; i < outputs.size(); ++i) {
-    out << format_instant_json(compiled->program, i, (*trace)[i], outputs[i]) << "\n";
+    out << format_instant_json(compiled.program, i, (*trace)[i], outputs[i]) << "\n";
     if (outputs[i].terminated) break;
   }
   return kExitOk;

@@ -59,6 +59,10 @@ void DiagEngine::render(std::ostream& out, const Diagnostic& diag) const {
   }
 }
 
+void DiagEngine::flush(std::ostream& out) {
+  for (; flushed_ < diagnostics_.size(); ++flushed_) render(out, diagnostics_[flushed_]);
+}
+
 void DiagEngine::render_line(std::ostream& out, Severity severity, const SourceRange& range,
                              const std::string& message, const std::string& tag) const {
   const SourceLoc& loc = range.begin;

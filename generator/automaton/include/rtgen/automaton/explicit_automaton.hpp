@@ -50,6 +50,7 @@
 #include "rtgen/ir/kir.hpp"
 #include "rtgen/ir/netlist.hpp"
 #include "rtgen/ir/reaction.hpp"
+#include "rtgen/support/diagnostics.hpp"
 
 namespace rtgen {
 
@@ -119,11 +120,10 @@ struct ExplicitAutomaton {
 };
 
 /// Explores the reachable states of `netlist` (compiled from `program`). On a cap
-/// exceeded, or an inconsistency of the netlist, returns std::nullopt and sets
-/// `*error` (when not null).
+/// exceeded, or an inconsistency of the netlist, returns std::nullopt and reports
+/// an error (tag "automaton", at the plan's body) to `diags`.
 std::optional<ExplicitAutomaton> explore_automaton(const KirProgram& program, const Netlist& netlist,
-                                                   const ExploreOptions& options = {},
-                                                   std::string* error = nullptr);
+                                                   const ExploreOptions& options, DiagEngine& diags);
 
 /// Classes of behaviourally equivalent states (bisimulation: for every input the same
 /// outputs and equivalent successors). Several register vectors may behave alike,

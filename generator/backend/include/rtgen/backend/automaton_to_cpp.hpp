@@ -21,10 +21,12 @@
 
 namespace rtgen {
 
-/// std::nullopt (and `*error`) when the automaton has more than 65,535 states.
+/// std::nullopt, with an error (tag "table-backend", at the plan's body) reported to
+/// `diags`, when the automaton has more than 65,535 states or its tables more than
+/// 2^32 entries.
 std::optional<std::vector<GeneratedFile>> automaton_to_cpp(const KirProgram& program,
                                                            const ExplicitAutomaton& automaton,
-                                                           const CppEmitOptions& options, std::string* error);
+                                                           const CppEmitOptions& options, DiagEngine& diags);
 
 }  // namespace rtgen
 

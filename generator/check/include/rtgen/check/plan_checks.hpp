@@ -19,6 +19,7 @@ bool check_cascade(const PlanFile& plan, const ExpandedPlan& expanded, DiagEngin
 bool check_precedence(const PlanFile& plan, const ExpandedPlan& expanded, DiagEngine& diags);
 bool check_instantaneous_loops(const PlanFile& plan, const TaskModel& model, DiagEngine& diags);
 bool check_resource_conflicts(const ExpandedPlan& expanded, const TaskModel& model, DiagEngine& diags);
+bool check_cpp_names(const TaskModel& model, DiagEngine& diags);
 
 /// True when `node` may terminate in the instant it starts, not counting an
 /// ambient STOP request (see docs/semantics.md, "Instantaneous plans").

@@ -1,6 +1,6 @@
 //===- kir_to_netlist.hpp - Kernel IR becomes a synchronous circuit -*- C++ -*-===//
 //
-//   std::optional<Netlist> net = kir_to_netlist(program, diags, &sources);
+//   std::optional<Netlist> net = kir_to_netlist(program, diags);
 //
 // Returns std::nullopt with a diagnostic pointing at the plan source when the
 // program has an instantaneous loop or a causality cycle (a combinational cycle
@@ -19,8 +19,7 @@
 
 namespace rtgen {
 
-std::optional<Netlist> kir_to_netlist(const KirProgram& program, DiagEngine& diags,
-                                      const SourceManager* sources = nullptr);
+std::optional<Netlist> kir_to_netlist(const KirProgram& program, DiagEngine& diags);
 
 }  // namespace rtgen
 

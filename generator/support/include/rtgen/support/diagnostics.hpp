@@ -63,6 +63,9 @@ public:
   void render(std::ostream& out) const;
   /// Prints one diagnostic.
   void render(std::ostream& out, const Diagnostic& diag) const;
+  /// Prints the diagnostics reported since the last flush(), so a command that
+  /// reports in several steps prints each diagnostic once, in order.
+  void flush(std::ostream& out);
 
 private:
   void render_line(std::ostream& out, Severity severity, const SourceRange& range,
@@ -72,6 +75,7 @@ private:
   std::vector<Diagnostic> diagnostics_;
   std::size_t error_count_ = 0;
   std::size_t warning_count_ = 0;
+  std::size_t flushed_ = 0;
 };
 
 /// Returns the candidate closest to `name` by edit distance, or "" when none is
