@@ -1,5 +1,5 @@
 //===- rnea_builder.cpp - Symbolic recursive Newton-Euler -----------------===//
-#include "rtgen/control/rnea_builder.hpp"
+#include "rnea_builder.hpp"
 
 namespace rtgen {
 namespace {

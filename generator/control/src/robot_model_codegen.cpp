@@ -7,10 +7,10 @@
 #include <cmath>
 #include <map>
 
+#include "rnea_builder.hpp"
 #include "rtgen/control/determinant_builder.hpp"
 #include "rtgen/control/expr_emitter.hpp"
 #include "rtgen/control/kinematics_builder.hpp"
-#include "rtgen/control/rnea_builder.hpp"
 #include "rtgen/emit/cpp_identifier.hpp"
 #include "rtgen/emit/templates.hpp"
 

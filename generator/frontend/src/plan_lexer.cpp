@@ -1,5 +1,5 @@
 //===- plan_lexer.cpp - Tokens of the plan language -----------------------===//
-#include "rtgen/frontend/plan_lexer.hpp"
+#include "plan_lexer.hpp"
 
 #include <array>
 #include <cstdio>

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "rtgen/frontend/plan_lexer.hpp"
+#include "plan_lexer.hpp"
 
 namespace rtgen {
 namespace {

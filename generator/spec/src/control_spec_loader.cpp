@@ -9,7 +9,7 @@
 #include <cmath>
 
 #include "section_readers.hpp"
-#include "rtgen/spec/spec_enums.hpp"
+#include "spec_enums.hpp"
 #include "rtgen/spec/task_spec_loader.hpp"
 
 namespace rtgen {

@@ -1,7 +1,7 @@
 //===- task_model.cpp - Robot-tasks, conditions and resources -------------===//
 #include "rtgen/spec/task_model.hpp"
 
-#include "rtgen/spec/spec_enums.hpp"
+#include "spec_enums.hpp"
 
 namespace rtgen {
 namespace spelling {

@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "section_readers.hpp"
-#include "rtgen/spec/spec_enums.hpp"
+#include "spec_enums.hpp"
 
 namespace rtgen {
 namespace {
