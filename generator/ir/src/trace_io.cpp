@@ -1,6 +1,10 @@
 //===- trace_io.cpp - Reading input traces, writing output traces ---------===//
 #include "rtgen/ir/trace_io.hpp"
 
+#include <optional>
+#include <string>
+#include <vector>
+
 namespace rtgen {
 namespace {
 
@@ -46,25 +50,74 @@ void split_words(std::string_view line, std::vector<Word>& words) {
   }
 }
 
-bool apply_word(const KirProgram& program, const std::string& word, InstantInput& input) {
-  if (word.rfind("DONE_", 0) == 0) {
-    const ExecId x = program.find_exec(word.substr(5));
-    if (x == kNoId) return false;
-    input.done[x] = 1;
-    return true;
+// Why a word of a trace line is not an input: a message and, for a misspelt
+// name, the closest name there is.
+struct WordProblem {
+  std::string message;
+  std::string did_you_mean;
+};
+
+std::vector<std::string> exec_instance_names(const KirProgram& program) {
+  std::vector<std::string> names;
+  for (const KirExec& exec : program.execs) names.push_back(exec.instance);
+  return names;
+}
+
+std::vector<std::string> condition_names(const KirProgram& program) {
+  std::vector<std::string> names;
+  for (const KirCondition& condition : program.conditions) names.push_back(condition.name);
+  return names;
+}
+
+// Every word an input line may hold, for "did you mean" on a word of no kind.
+std::vector<std::string> input_word_names(const KirProgram& program) {
+  std::vector<std::string> names;
+  for (SignalId s : program.input_signals()) {
+    bool is_presence = false;
+    for (const KirCondition& c : program.conditions) is_presence = is_presence || c.presence == s;
+    if (!is_presence) names.push_back(program.signals[s].name);
   }
-  if (word.rfind("VAL_", 0) == 0) {
-    const std::size_t eq = word.find('=');
-    if (eq == std::string::npos || eq + 2 != word.size() || (word[eq + 1] != '0' && word[eq + 1] != '1')) return false;
-    const ConditionId c = program.find_condition(word.substr(4, eq - 4));
-    if (c == kNoId) return false;
-    input.set_value(program, c, word[eq + 1] == '1');
-    return true;
+  for (const std::string& c : condition_names(program)) names.push_back("VAL_" + c + "=1");
+  for (const std::string& x : exec_instance_names(program)) names.push_back("DONE_" + x);
+  return names;
+}
+
+std::optional<WordProblem> apply_done(const KirProgram& program, const std::string& name, InstantInput& input) {
+  const ExecId x = program.find_exec(name);
+  if (x == kNoId) {
+    return WordProblem{"unknown exec instance '" + name + "' in 'DONE_" + name + "'",
+                       closest_name(name, exec_instance_names(program))};
   }
+  input.done[x] = 1;
+  return std::nullopt;
+}
+
+std::optional<WordProblem> apply_value(const KirProgram& program, const std::string& word, InstantInput& input) {
+  const std::size_t eq = word.find('=');
+  const std::string name = word.substr(4, eq == std::string::npos ? std::string::npos : eq - 4);
+  const ConditionId c = program.find_condition(name);
+  if (c == kNoId) {
+    return WordProblem{"unknown condition '" + name + "' in '" + word + "'", closest_name(name, condition_names(program))};
+  }
+  if (eq == std::string::npos) return WordProblem{"'" + word + "' needs a value: VAL_" + name + "=0 or =1", ""};
+  const std::string value = word.substr(eq + 1);
+  if (value != "0" && value != "1") {
+    return WordProblem{"bad value '" + value + "' for condition '" + name + "' (a condition's value is 0 or 1)", ""};
+  }
+  input.set_value(program, c, value == "1");
+  return std::nullopt;
+}
+
+std::optional<WordProblem> apply_word(const KirProgram& program, const std::string& word, InstantInput& input) {
+  if (word.rfind("DONE_", 0) == 0) return apply_done(program, word.substr(5), input);
+  if (word.rfind("VAL_", 0) == 0) return apply_value(program, word, input);
   const SignalId s = program.find_interface_signal(word);
-  if (s == kNoId || program.signals[s].kind != SignalKind::Input) return false;
+  if (s == kNoId || program.signals[s].kind != SignalKind::Input) {
+    return WordProblem{"unknown input '" + word + "' (inputs: STOP, VAL_<condition>=0|1, DONE_<exec instance>)",
+                       closest_name(word, input_word_names(program))};
+  }
   input.signal_present[s] = 1;
-  return true;
+  return std::nullopt;
 }
 
 std::string json_list(const std::vector<std::string>& items) {
@@ -101,14 +154,15 @@ std::optional<std::vector<TraceInstant>> read_trace(const KirProgram& program, c
       split_words(line, words);
     }
     for (const Word& word : words) {
-      if (apply_word(program, word.text, instant.input)) {
+      const std::optional<WordProblem> problem = apply_word(program, word.text, instant.input);
+      if (!problem) {
         instant.words.push_back(word.text);
         continue;
       }
       const SourceLoc begin = sources.loc_at_line_col(file, line_number, word.column);
       const SourceLoc stop = sources.loc_at(file, begin.offset + static_cast<std::uint32_t>(word.text.size()));
-      diags.error("trace", {begin, stop},
-                  "unknown input '" + word.text + "' (inputs: STOP, VAL_<condition>=0|1, DONE_<exec instance>)");
+      Diagnostic& diag = diags.error("trace", {begin, stop}, problem->message);
+      if (!problem->did_you_mean.empty()) diag.notes.push_back({{begin, stop}, "did you mean '" + problem->did_you_mean + "'?"});
       ok = false;
     }
     trace.push_back(std::move(instant));
