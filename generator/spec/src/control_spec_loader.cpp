@@ -81,7 +81,9 @@ private:
     switch (out.kind) {
       case TaskFunctionKind::JointTracking:
         only_keys(node, what, {"goal"}, {"goal"});
-        if (node["goal"]) reader_.read_numbers(node["goal"], "the joint goal", 0, out.goal);
+        if (node["goal"] && reader_.read_numbers(node["goal"], "the joint goal", 0, out.goal)) {
+          for (std::size_t i = 0; i < out.goal.size(); ++i) out.goal_ranges.push_back(reader_.range_of(node["goal"][i]));
+        }
         break;
       case TaskFunctionKind::Se3Tracking:
         only_keys(node, what, {"pose"}, {"pose"});
@@ -222,6 +224,7 @@ private:
     if (!ok || !unit_axis(node["rotation"], rotation)) return std::nullopt;
     for (int i = 0; i < 3; ++i) pose.position[i] = position[static_cast<std::size_t>(i)];
     for (int i = 0; i < 4; ++i) pose.rotation[i] = rotation[static_cast<std::size_t>(i)];
+    pose.position_range = reader_.range_of(node["position"]);
     return pose;
   }
 

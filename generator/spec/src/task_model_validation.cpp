@@ -1,7 +1,10 @@
 //===- task_model_validation.cpp - Cross-references of a spec -------------===//
 #include "rtgen/spec/task_model_validation.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <set>
+#include <sstream>
 
 namespace rtgen {
 namespace {
@@ -119,18 +122,8 @@ private:
                        std::to_string(control.task_function.goal.size()) + " values; robot '" + robot->name +
                        "' has " + std::to_string(dof) + " joints");
     }
-    if (kind == TaskFunctionKind::JointTracking) {
-      const auto& goal = control.task_function.goal;
-      for (std::size_t i = 0; i < goal.size() && i < dof; ++i) {
-        const JointLimits& limits = robot->joints[i].limits;
-        if (goal[i] < limits.lower || goal[i] > limits.upper) {
-          diags_.error("range", control.task_function.range,
-                       "joint goal " + std::to_string(goal[i]) + " of task '" + task.name + "' is outside the limits of joint '" +
-                           robot->joints[i].name + "' [" + std::to_string(limits.lower) + ", " +
-                           std::to_string(limits.upper) + "]");
-        }
-      }
-    }
+    if (kind == TaskFunctionKind::JointTracking) check_joint_goal(task, control.task_function, *robot);
+    if (control.task_function.pose) check_reach(task, *control.task_function.pose, *robot);
     if (control.law) {
       const std::size_t rows = kind == TaskFunctionKind::JointTracking ? dof : 6;
       for (const auto* gains : {&control.law->G, &control.law->D}) {
@@ -141,6 +134,49 @@ private:
         }
       }
     }
+  }
+
+  // Each joint goal within its joint's limits, the error at the value.
+  void check_joint_goal(const TaskSpec& task, const TaskFunctionSpec& function, const RobotModel& robot) {
+    const auto& goal = function.goal;
+    for (std::size_t i = 0; i < goal.size() && i < robot.dof(); ++i) {
+      const JointSpec& joint = robot.joints[i];
+      if (goal[i] >= joint.limits.lower && goal[i] <= joint.limits.upper) continue;
+      const SourceRange at = i < function.goal_ranges.size() ? function.goal_ranges[i] : function.range;
+      diags_.error("range", at,
+                   "joint goal " + number(goal[i]) + " of task '" + task.name + "' is outside the limits of joint '" +
+                       joint.name + "' [" + number(joint.limits.lower) + ", " + number(joint.limits.upper) + "]")
+          .notes.push_back({joint.range, "joint '" + joint.name + "' of robot '" + robot.name + "' is declared here"});
+    }
+  }
+
+  // An SE(3) goal no configuration can reach: farther from the robot's base
+  // than every link's translations together (DH a and d, a prismatic joint's
+  // travel). A bound from the DH table alone, so it needs no inverse kinematics.
+  void check_reach(const TaskSpec& task, const Pose& pose, const RobotModel& robot) {
+    double reach = 0.0;
+    for (const JointSpec& joint : robot.joints) {
+      reach += std::abs(joint.dh.a) + std::abs(joint.dh.d);
+      if (joint.type == JointType::Prismatic) {
+        reach += std::abs(joint.dh.offset) + std::max(std::abs(joint.limits.lower), std::abs(joint.limits.upper));
+      }
+    }
+    const double distance =
+        std::sqrt(pose.position[0] * pose.position[0] + pose.position[1] * pose.position[1] +
+                  pose.position[2] * pose.position[2]);
+    if (distance <= reach * (1.0 + 1e-9)) return;
+    const SourceRange at = pose.position_range.begin.valid() ? pose.position_range : task.range;
+    diags_.error("range", at,
+                 "the SE(3) goal of task '" + task.name + "' is " + number(distance) + " m from the base of robot '" +
+                     robot.name + "', beyond its reach of " + number(reach) +
+                     " m (the sum of its links' DH lengths a and offsets d)")
+        .notes.push_back({robot.name_range, "robot '" + robot.name + "' is declared here"});
+  }
+
+  static std::string number(double value) {
+    std::ostringstream out;
+    out << value;
+    return out.str();
   }
 
   const TaskModel& model_;

@@ -88,11 +88,13 @@ struct MonitorSpec {
 struct Pose {
   double position[3] = {0.0, 0.0, 0.0};
   double rotation[4] = {0.0, 0.0, 1.0, 0.0};  ///< unit axis, angle (rad)
+  SourceRange position_range;                 ///< the `position:` list
 };
 
 struct TaskFunctionSpec {
   TaskFunctionKind kind = TaskFunctionKind::JointTracking;
   std::vector<double> goal;     ///< joint_tracking
+  std::vector<SourceRange> goal_ranges;  ///< where each goal value is written
   std::optional<Pose> pose;     ///< se3_tracking, redundant
   double alpha = 0.0;           ///< redundant: weight of the secondary cost
   bool joint_limit_cost = false;

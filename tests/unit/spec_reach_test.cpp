@@ -1,0 +1,81 @@
+//===- spec_reach_test.cpp - Goals no configuration can take --------------===//
+//
+// A joint goal outside its joint's limits and an SE(3) goal beyond the arm's
+// reach are errors of `rtgen check`, located at the offending value of the task
+// spec (not at the task function's `kind:`), with a note at the robot.
+//
+//===----------------------------------------------------------------------===//
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "rtgen/driver/driver.hpp"
+#include "test_support.hpp"
+
+namespace rtgen {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Edited {
+  std::string spec_path;
+  std::string location;  ///< "line:col" of `value` in the edited spec
+};
+
+// Copies `plans/<app>/tasks.yaml` with `from` replaced by `to`, its robots named
+// by absolute path, and computes where `to` + `value_offset` starts.
+Edited edit_spec(const std::string& app, const std::string& from, const std::string& to, std::size_t value_offset) {
+  const std::string dir = testing::source_dir() + "/plans/" + app;
+  std::string text = testing::read_text(dir + "/tasks.yaml");
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+  const std::string robots = "robots: [ ../robots/puma560.yaml ]";
+  const std::size_t robots_at = text.find(robots);
+  EXPECT_NE(robots_at, std::string::npos);
+  text.replace(robots_at, robots.size(), "robots: [ " + testing::source_dir() + "/plans/robots/puma560.yaml ]");
+  const std::size_t value_at = text.find(to) + value_offset;
+  const std::size_t line_start = text.rfind('\n', value_at);
+  const std::size_t line = static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<long>(value_at), '\n')) + 1;
+  const std::size_t column = value_at - (line_start == std::string::npos ? 0 : line_start + 1) + 1;
+  const fs::path out = fs::path(RTGEN_TEST_TMP) / ("reach_" + app);
+  fs::create_directories(out);
+  std::ofstream(out / "tasks.yaml") << text;
+  return {(out / "tasks.yaml").string(), std::to_string(line) + ":" + std::to_string(column)};
+}
+
+testing::CliRun check(const std::string& plan, const std::string& spec) {
+  return testing::run_cli({"check", testing::source_dir() + "/plans/" + plan, "--tasks", spec});
+}
+
+TEST(SpecReach, AnSe3GoalBeyondTheArmIsAnErrorAtThePosition) {
+  const Edited e = edit_spec("cell43", "position: [0.40, 0.35, 0.15]", "position: [1.60, 0.35, 0.15]", 10);
+  const testing::CliRun r = check("cell43/par.tf", e.spec_path);
+  EXPECT_EQ(r.status, kExitInputErrors) << r.err;
+  EXPECT_NE(r.err.find("tasks.yaml:" + e.location + ": error: the SE(3) goal of task 'RAmoveToLH' is 1.6"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("beyond its reach of"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("note: robot 'puma560' is declared here"), std::string::npos) << r.err;
+}
+
+TEST(SpecReach, GoalsWithinReachAreFine) {
+  const Edited e = edit_spec("cell43", "position: [0.40, 0.35, 0.15]", "position: [0.70, 0.35, 0.15]", 10);
+  const testing::CliRun r = check("cell43/par.tf", e.spec_path);
+  EXPECT_EQ(r.status, kExitOk) << r.err;
+}
+
+TEST(SpecReach, AJointGoalOutsideItsLimitsIsAnErrorAtTheNumber) {
+  // Joint 3 of the PUMA 560 ranges over [-3.93, 0.785]; the third value is moved out.
+  const std::string from = "goal: [-0.3947, 1.047744, -3.258289,";
+  const Edited e = edit_spec("assembly44", from, "goal: [-0.3947, 1.047744, 1.5,", 26);
+  const testing::CliRun r = check("assembly44/par.tf", e.spec_path);
+  EXPECT_EQ(r.status, kExitInputErrors) << r.err;
+  EXPECT_NE(r.err.find("tasks.yaml:" + e.location + ": error: joint goal 1.5 of task"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("is outside the limits of joint"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("puma560.yaml:"), std::string::npos) << "the note points at the joint: " << r.err;
+}
+
+}  // namespace
+}  // namespace rtgen
