@@ -3,8 +3,8 @@
 // with both arms on the generated model's gravity torque plus a joint PD
 // holding their start pose (what the firmware's hold does), in two scenes: the
 // belt running with the parts travelling, and the belt stopped with the parts
-// resting (they sleep: docs/sil-cell.md). The figure the SIL budget of
-// DESIGN.md quotes (≈ 20 µs per dWorldStep).
+// resting (they sleep: docs/sil-cell.md). Its figures are in docs/sil-cell.md
+// ("Performance") and docs/sil.md ("Cost per tick").
 #include <benchmark/benchmark.h>
 
 #include <cstdio>

@@ -247,7 +247,7 @@ class SilRun {
         if (!braked_[other]) {
           cell_.clear_command(other);
           braked_[other] = true;
-          log_.write(k, t, "cell", "brakes",
+          log_.write(k, t, "runner", "drive_watchdog",
                      {{"resource", json_string(cell_.resource_name(other))},
                       {"last_command_tick", std::to_string(last_command_tick_[other])}});
         }

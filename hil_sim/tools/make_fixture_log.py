@@ -12,8 +12,11 @@ arms every 10 ms. Variants:
   grip_before_put  part 2: RAputOnLH is slow and RobotB reacts to its start, so
                    RBgripOnLH starts before RAputOnLH ends
   overlap_robotA   part 2: RAmoveToLH starts 0.4 s before RAgripOnBeltA ends
-  fault            a fault after the 2nd part is stored: error, brakes, mode
-                   aborted, every task killed, run_end "stopped"
+  fault            a fault after the 2nd part is stored: error, the drive
+                   watchdog stops every resource (drive_watchdog, brake_state),
+                   mode aborted, every task killed, run_end "stopped"
+Every variant starts as a real run does: both arms braked until the first command
+releases them at tick 0 (one brake_state record per arm).
 """
 
 import argparse
@@ -41,6 +44,7 @@ POSES = {
                'lh': [-0.6, -0.2, 0.7, 0.3, 1.2, 0.6],
                'insert': [0.9, -0.4, 1.0, -0.2, 0.8, -0.9]},
 }
+RESOURCES = ('RobotA', 'RobotB', 'RAgripper', 'BeltA')   # in HAL order
 DIP = [0.0, 0.15, -0.12, 0.0, 0.1, 0.0]   # joint offset at mid-approach of a grasp
 
 
@@ -60,6 +64,9 @@ class LogBuilder:
 
     def cell(self, tick, ev, **fields):
         self.add(tick, 'cell', ev, **fields)
+
+    def runner(self, tick, ev, **fields):
+        self.add(tick, 'runner', ev, **fields)
 
     def cond(self, tick, name, value):
         self.fw(tick, 'cond', name=name, value=value)
@@ -128,6 +135,8 @@ class Cell43:
         self.log.add(0, 'runner', 'run_start', plan='plans/cell43/par.tf',
                      parts=self.parts, clock='lockstep')
         self.log.fw(0, 'mode', mode='running')
+        for arm in sorted(self.arms):
+            self.log.cell(0, 'brake_state', where=arm, detail='released')
         self.log.cond(0, 'BeltAFree', True)
         self.log.cond(0, 'LHempty', True)
         spawn = 1
@@ -236,7 +245,10 @@ def with_fault(records, stored_at):
     tail = LogBuilder()
     tail.cell(tf, 'fault_injected', detail='RobotB encoder q3 frozen')
     tail.fw(tf + 40, 'error', what='RBtrackingError: tracking error above threshold')
-    tail.cell(tf + 41, 'brakes')
+    for resource in RESOURCES:
+        tail.runner(tf + 41, 'drive_watchdog', resource=resource, last_command_tick=tf + 36)
+    for arm in ('RobotA', 'RobotB'):
+        tail.cell(tf + 41, 'brake_state', where=arm, detail='engaged')
     for name, start in sorted(open_execs(kept).items()):
         tail.fw(tf + 41, 'kill', exec=name, task=start['task'],
                 resource=start['resource'])

@@ -227,11 +227,6 @@ def parts_stored(log):
 # ---------------------------------------------------------------------------------
 # Errors, faults, modes, run
 
-def routine_brakes(rec):
-    """The cell's own brake records at start-up and on release are no faults."""
-    return rec.get('detail', '') in ('engaged (no command yet)', 'released', 'no command')
-
-
 def errors(log):
     """[(t, what)] of the firmware error records."""
     return [(r['t'], r.get('what', '')) for r in firmware(log, 'error')]
@@ -242,6 +237,12 @@ def faults(log):
     else the cell's fault_injected records."""
     asked = [(r['t'], r.get('spec', '')) for r in runner(log, 'fault')]
     return asked or [(r['t'], r.get('detail', '')) for r in cell(log, 'fault_injected')]
+
+
+def drive_watchdog(log):
+    """[(t, resource)] of the runner's drive_watchdog records: the resources the
+    watchdog stopped and braked, in log order."""
+    return [(r['t'], r.get('resource', '')) for r in runner(log, 'drive_watchdog')]
 
 
 def modes(log):
@@ -382,7 +383,7 @@ def summarize(log, put_task='RAputOnLH', grip_task='RBgripOnLH'):
         'tasks': task_counts(log),
         'errors': [{'t': t, 'what': w} for t, w in errors(log)],
         'faults': [{'t': t, 'detail': d} for t, d in faults(log)],
-        'brakes': [r['t'] for r in cell(log, 'brakes') if not routine_brakes(r)],
+        'drive_watchdog': [{'t': t, 'resource': res} for t, res in drive_watchdog(log)],
         'modes': [{'t': t, 'mode': m} for t, m in modes(log)],
         'checks': {c.name: c.problems for c in checks},
     }

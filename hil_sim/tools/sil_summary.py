@@ -56,8 +56,9 @@ def event_lines(s):
     lines += ['  t=%.3f %s' % (e['t'], e['what']) for e in s['errors']]
     lines.append('faults: %d' % len(s['faults']))
     lines += ['  t=%.3f %s' % (f['t'], f['detail']) for f in s['faults']]
-    if s['brakes']:
-        lines.append('brakes: ' + ' '.join('t=%.3f' % t for t in s['brakes']))
+    if s['drive_watchdog']:
+        lines.append('drive watchdog: ' + ' '.join('%s@%.3f' % (d['resource'], d['t'])
+                                                   for d in s['drive_watchdog']))
     lines.append('modes: ' + (' '.join('%s@%.3f' % (m['mode'], m['t'])
                                        for m in s['modes']) or '-'))
     return lines

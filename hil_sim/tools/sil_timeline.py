@@ -40,7 +40,7 @@ LANES = (
     ('released', [('cell', 'part_released', 'triangle_down', (30, 80, 200))]),
     ('stored', [('cell', 'part_stored', 'square', (120, 40, 160))]),
     ('fault', [('runner', 'fault', 'cross', (230, 120, 0)),
-               ('cell', 'brakes', 'box', BLACK)]),
+               ('runner', 'drive_watchdog', 'box', BLACK)]),
     ('error', [('firmware', 'error', 'triangle_up', RED)]),
 )
 
@@ -311,7 +311,7 @@ def lane_events(lay, log, kinds):
     events = []
     for src, ev, shape, colour in kinds:
         events += [(lay.x_of(r['t']), r, shape, colour)
-                   for r in log if r['src'] == src and r['ev'] == ev and not (ev == 'brakes' and sil_log.routine_brakes(r))]
+                   for r in log if r['src'] == src and r['ev'] == ev]
     return sorted(events, key=lambda e: e[0])
 
 

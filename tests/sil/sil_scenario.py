@@ -26,6 +26,8 @@ import sil_log  # noqa: E402
 LAYOUT = os.path.join(ROOT, 'hil_sim', 'cells', 'cell43.yaml')
 LAYOUT_44 = os.path.join(ROOT, 'hil_sim', 'cells', 'assembly44.yaml')
 PLACES = {'BeltA', 'BeltB', 'RobotA', 'RobotB', 'LeftHand', 'stored', 'removed'}
+ARMS = ('RobotA', 'RobotB')
+RESOURCES_43 = ('RobotA', 'RobotB', 'RAgripper', 'BeltA')   # HAL order
 DRIVE_TIMEOUT_TICKS = 5
 
 
@@ -85,6 +87,20 @@ def check_nothing_lost(log, failures, name):
         failures.check(place in PLACES, '%s: %s ended on %s' % (name, part, place))
 
 
+def brake_states(log):
+    return [(r['tick'], r['where'], r['detail']) for r in records(log, 'cell', 'brake_state')]
+
+
+def check_brakes_released_once(log, failures, name):
+    """A run that keeps its link: no drive_watchdog record, and the arms' brakes
+    change once, released by the first command at tick 0 (no start-up flip-flop)."""
+    failures.check(not records(log, 'runner', 'drive_watchdog'), '%s: drive_watchdog records %s' % (
+        name, records(log, 'runner', 'drive_watchdog')))
+    expected = [(0, arm, 'released') for arm in ARMS]
+    failures.check(brake_states(log) == expected, '%s: brake_state records %s, expected %s' % (
+        name, brake_states(log), expected))
+
+
 def check_plan_properties(log, failures, name, parts):
     for result in (sil_log.check_put_before_grip(log), sil_log.check_no_overlap_per_resource(log),
                    sil_log.check_parts_accounted(log, parts)):
@@ -123,6 +139,7 @@ def scenario_parts(args, failures, app):
         app, records(log, 'firmware', 'error')))
     check_plan_properties(log, failures, app, 3)
     check_nothing_lost(log, failures, app)
+    check_brakes_released_once(log, failures, app)
     return path
 
 
@@ -150,6 +167,7 @@ def scenario_assembly44(args, failures):
         overlap = sil_log.check_no_overlap_per_resource(log)
         failures.check(overlap.ok, '%s: %s' % (app, '; '.join(overlap.problems)))
         failures.check(not records(log, 'firmware', 'error'), '%s: firmware errors' % app)
+        failures.check(not records(log, 'runner', 'drive_watchdog'), '%s: the drive watchdog tripped' % app)
         check_nothing_lost(log, failures, app)
 
 
@@ -175,13 +193,18 @@ def scenario_link_delay(args, failures):
 def scenario_link_cut(args, failures):
     cut_at = 5.0
     log = run(args, 'cell43_par', 'link_cut', ['--parts', '3', '--fault', 'link_cut@%g:1.5' % cut_at], failures).log
-    brakes = [r for r in records(log, 'cell', 'brakes') if 'last_command_tick' in r]
     cut_tick = int(round(cut_at * 1000))
-    failures.check({r['resource'] for r in brakes} == {'RobotA', 'RobotB', 'RAgripper', 'BeltA'},
-                   'link_cut: brakes on %s' % sorted({r['resource'] for r in brakes}))
-    for r in brakes:
-        failures.check(r['tick'] - cut_tick <= DRIVE_TIMEOUT_TICKS + 1,
-                       'link_cut: %s braked at tick %d, cut at %d' % (r['resource'], r['tick'], cut_tick))
+    # Exactly one drive_watchdog record per resource, all at the tick it tripped.
+    stops = records(log, 'runner', 'drive_watchdog')
+    failures.check([r['resource'] for r in stops] == list(RESOURCES_43),
+                   'link_cut: drive_watchdog records for %s' % [r['resource'] for r in stops])
+    trip = {r['tick'] for r in stops}
+    failures.check(len(trip) == 1 and 0 <= min(trip) - cut_tick <= DRIVE_TIMEOUT_TICKS + 1,
+                   'link_cut: drive_watchdog at ticks %s, cut at %d' % (sorted(trip), cut_tick))
+    # The arms: released at tick 0, engaged once when the watchdog tripped.
+    expected = [(0, arm, 'released') for arm in ARMS] + [(min(trip, default=-1), arm, 'engaged') for arm in ARMS]
+    failures.check(brake_states(log) == expected, 'link_cut: brake_state records %s, expected %s' % (
+        brake_states(log), expected))
     lost = [r for r in records(log, 'firmware', 'error') if r['what'] == 'link_lost']
     failures.check(lost, 'link_cut: the firmware did not report the lost link')
     failures.check(any(r['mode'] == 'aborted' for r in records(log, 'firmware', 'mode')),
@@ -204,8 +227,7 @@ def scenario_real_time(args, failures):
     failures.check(grips and abs(grips[0]['t'] - 2.256) <= 0.1,
                    'realtime: RAgripOnBeltA started at %s, lock-step at 2.256 s' % (grips[0]['t'] if grips else None))
     failures.check(not records(log, 'firmware', 'error'), 'realtime: errors %s' % records(log, 'firmware', 'error'))
-    failures.check(not [r for r in records(log, 'cell', 'brakes') if 'last_command_tick' in r],
-                   'realtime: the drive watchdog braked')
+    failures.check(not records(log, 'runner', 'drive_watchdog'), 'realtime: the drive watchdog tripped')
 
 
 def scenario_fault_stops(args, failures, name, faults, condition, before_s=None):
@@ -215,6 +237,8 @@ def scenario_fault_stops(args, failures, name, faults, condition, before_s=None)
     log = run(args, 'cell43_par', name, ['--parts', '3'] + fault_args, failures).log
     check_stopped_by(log, failures, name, condition, before_s)
     check_nothing_lost(log, failures, name)
+    # The plan's own stop holds the resources: the drive watchdog has nothing to do.
+    check_brakes_released_once(log, failures, name)
     return log
 
 

@@ -95,13 +95,11 @@ void CellModelImpl::push_joint(std::size_t resource, std::size_t axis, double to
 void CellModelImpl::engage_brakes() {
   for (ArmState& arm : arms_) arm.arm->latch_brakes(true);
   event("fault_injected", "", "", "engage_brakes");
-  brake_events("engage_brakes");
 }
 
 void CellModelImpl::release_brakes() {
   for (ArmState& arm : arms_) arm.arm->latch_brakes(false);
   event("fault_injected", "", "", "release_brakes");
-  brake_events("no command");
 }
 
 bool CellModelImpl::brakes_engaged(std::size_t resource) const {

@@ -203,7 +203,6 @@ CellModelImpl::CellModelImpl(CellSpec spec) : spec_(std::move(spec)) {
     sensors_.push_back(sensor);
   }
   spawn_parts();
-  brake_events("no command yet");
   update_sensors();
 }
 
@@ -245,13 +244,14 @@ void CellModelImpl::event(std::string kind, std::string part, std::string where,
   events_.push_back(CellEvent{tick_, std::move(kind), std::move(part), std::move(where), std::move(detail)});
 }
 
-void CellModelImpl::brake_events(const std::string& why) {
+/// One brake_state event per arm whose brakes this step differs from the last
+/// step's: commands given between two steps may flip them several times.
+void CellModelImpl::report_brake_changes() {
   for (ArmState& arm : arms_) {
     const bool braked = arm.arm->braked();
-    if (braked == arm.was_braked) continue;
-    arm.was_braked = braked;
-    event("brakes", "", arm.arm->name(), braked ? "engaged (" + (arm.arm->brakes_latched() ? std::string("engage_brakes") : why) + ")"
-                                                : "released");
+    if (braked == arm.braked_last_step) continue;
+    arm.braked_last_step = braked;
+    event("brake_state", "", arm.arm->name(), braked ? "engaged" : "released");
   }
 }
 
@@ -323,7 +323,6 @@ void CellModelImpl::set_command(std::size_t resource, const rtgen_rt::ActuatorCo
     case ResourceKind::kFixture: command_fixture(entry.index, command); break;
     case ResourceKind::kSensor: break;  // nothing in the cell moves for it
   }
-  brake_events("");
 }
 
 void CellModelImpl::clear_command(std::size_t resource) {
@@ -338,13 +337,13 @@ void CellModelImpl::clear_command(std::size_t resource) {
     case ResourceKind::kFixture:
     case ResourceKind::kSensor: break;
   }
-  brake_events("no command: link lost");
 }
 
 // ---- Stepping ------------------------------------------------------------------
 
 void CellModelImpl::step() {
   const double h = step_s();
+  report_brake_changes();
   release_by_grippers();
   for (ArmState& arm : arms_) {
     arm.arm->apply(h);

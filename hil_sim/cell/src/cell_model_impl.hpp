@@ -51,7 +51,7 @@ struct ArmState {
   std::size_t held_part = kNoIndex;
   std::size_t gripper = kNoIndex;  ///< index into grippers_
   std::size_t place = kNoIndex;    ///< index into layout places (release_at)
-  bool was_braked = false;         ///< for the brakes events
+  bool braked_last_step = true;    ///< for brake_state: every arm starts braked (no command yet)
   std::size_t obstacle_contacts = 0;
   std::size_t previous_contacts = 0;
   std::size_t touched_obstacle = kNoIndex;
@@ -213,7 +213,7 @@ class CellModelImpl {
   // cell_model_impl.cpp
   void update_sensors();
   void init_assemblies();
-  void brake_events(const std::string& why);
+  void report_brake_changes();
   void event(std::string kind, std::string part, std::string where, std::string detail);
   GeomTag* tag(GeomKind kind, std::size_t index);
 

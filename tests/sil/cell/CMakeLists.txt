@@ -36,6 +36,7 @@ add_executable(rtgen_sil_cell_tests
   arm_kinematics_test.cpp
   assembly_test.cpp
   belt_test.cpp
+  brake_state_test.cpp
   determinism_test.cpp
   faults_test.cpp
   firmware_closed_loop_test.cpp

@@ -116,12 +116,16 @@ TEST(CellFaults, BrakesLockTheArmsAgainstTorqueCommands) {
   for (int k = 0; k < 500; ++k) cell->step();
   EXPECT_LT((joint_positions(*cell, kRobotA) - q0).cwiseAbs().maxCoeff(), 1e-4);
   std::vector<rtgen_sil::CellEvent> events = cell->take_events();
-  EXPECT_EQ(count(events, "brakes", "RobotA"), 3U);  // no command yet; released by the command; engage_brakes
+  // Commanded and latched before the first step: it never ran released.
+  EXPECT_EQ(count(events, "brake_state", "RobotA"), 0U);
   cell->release_brakes();
   EXPECT_FALSE(cell->brakes_engaged(kRobotA));
   EXPECT_TRUE(cell->brakes_engaged(kRobotB));  // never commanded
   for (int k = 0; k < 200; ++k) cell->step();
   EXPECT_GT(joint_positions(*cell, kRobotA)[0] - q0[0], 0.01);
+  events = cell->take_events();
+  EXPECT_EQ(count(events, "brake_state", "RobotA"), 1U);  // released, at the step after release_brakes()
+  EXPECT_EQ(count(events, "brake_state", "RobotB"), 0U);
 }
 
 TEST(CellFaults, ALostLinkBrakesTheArmAndStopsTheBelt) {
@@ -143,11 +147,11 @@ TEST(CellFaults, ALostLinkBrakesTheArmAndStopsTheBelt) {
   rtgen_rt::JointState belt;
   cell->read_joints(kBeltA, belt);
   EXPECT_EQ(belt.velocity[0], 0.0);
-  bool braked = false;
+  std::size_t engaged = 0;
   for (const rtgen_sil::CellEvent& e : cell->take_events()) {
-    braked = braked || (e.kind == "brakes" && e.where == "RobotA" && e.detail == "engaged (no command: link lost)");
+    engaged += e.kind == "brake_state" && e.where == "RobotA" && e.detail == "engaged";
   }
-  EXPECT_TRUE(braked);
+  EXPECT_EQ(engaged, 1U);
 }
 
 TEST(CellFaults, MalformedCommandsAreRejected) {

@@ -63,10 +63,10 @@ TEST(CellLayout, InitialStateMatchesTheLayout) {
   std::size_t spawned = 0, brakes = 0;
   for (const rtgen_sil::CellEvent& e : cell->take_events()) {
     spawned += e.kind == "part_spawned";
-    brakes += e.kind == "brakes";
+    brakes += e.kind == "brake_state";
   }
   EXPECT_EQ(spawned, 4U);
-  EXPECT_EQ(brakes, 2U);  // both arms braked until their first command
+  EXPECT_EQ(brakes, 0U);  // braked until their first command, which is no change to report
   // The published PUMA data needed repairs; they are reported.
   bool link1_mass = false, link3_triangle = false;
   for (const std::string& note : cell->notes()) {

@@ -26,13 +26,13 @@ class ParseTest(unittest.TestCase):
 
     def test_blank_lines_skipped_and_truncated_last_line_dropped(self):
         lines = ['{"t":0,"tick":0,"src":"runner","ev":"run_start"}', '',
-                 '{"t":0.1,"tick":100,"src":"cell","ev":"brakes"}', '{"t":0.2,"ti']
+                 '{"t":0.1,"tick":100,"src":"cell","ev":"part_on"}', '{"t":0.2,"ti']
         log = sil_log.parse_lines(lines)
-        self.assertEqual([r['ev'] for r in log], ['run_start', 'brakes'])
+        self.assertEqual([r['ev'] for r in log], ['run_start', 'part_on'])
 
     def test_malformed_line_inside_the_log_is_an_error(self):
         lines = ['{"t":0,"tick":0,"src":"runner","ev":"run_start"}', 'garbage',
-                 '{"t":0.1,"tick":100,"src":"cell","ev":"brakes"}']
+                 '{"t":0.1,"tick":100,"src":"cell","ev":"part_on"}']
         with self.assertRaisesRegex(sil_log.LogError, ':2: not JSON'):
             sil_log.parse_lines(lines)
 
@@ -150,6 +150,14 @@ class PartsTest(unittest.TestCase):
         self.assertEqual(sil_log.modes(log)[-1][1], 'aborted')
         self.assertEqual(len(sil_log.abort_times(log)), 2)   # error + mode aborted
         self.assertEqual(sil_log.run_info(log)['reason'], 'stopped')
+
+    def test_drive_watchdog_only_from_its_own_records(self):
+        # The good run's brake_state records (both arms released at tick 0) are
+        # not the watchdog; the fault run has one drive_watchdog record per resource.
+        self.assertEqual(len(sil_log.cell(load(), 'brake_state')), 2)
+        self.assertEqual(sil_log.drive_watchdog(load()), [])
+        self.assertEqual(sil_log.drive_watchdog(load('fault')),
+                         [(27.545, r) for r in ('RobotA', 'RobotB', 'RAgripper', 'BeltA')])
 
 
 class ChecksOnFixturesTest(unittest.TestCase):

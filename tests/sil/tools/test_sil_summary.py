@@ -23,19 +23,22 @@ class SummaryTextTest(unittest.TestCase):
         self.assertRegex(r.stdout, r'BeltAcontrol +4 +0 +3 +1')
         self.assertIn('errors: 0', r.stdout)
         self.assertIn('no_overlap_per_resource: ok', r.stdout)
+        # The arms' release at tick 0 (brake_state) is no fault: no watchdog line.
+        self.assertNotIn('drive watchdog', r.stdout)
 
     def test_broken_log_still_exits_0_without_check(self):
         r = summary('grip_before_put')
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertIn('put_before_grip(RAputOnLH -> RBgripOnLH): FAILED', r.stdout)
 
-    def test_fault_log_lists_error_fault_brakes_abort(self):
+    def test_fault_log_lists_error_fault_watchdog_abort(self):
         r = summary('fault')
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertIn('errors: 1', r.stdout)
         self.assertIn('RBtrackingError', r.stdout)
         self.assertIn('RobotB encoder q3 frozen', r.stdout)
-        self.assertIn('brakes: t=27.545', r.stdout)
+        self.assertIn('drive watchdog: RobotA@27.545 RobotB@27.545 RAgripper@27.545 BeltA@27.545',
+                      r.stdout)
         self.assertIn('aborted@27.545', r.stdout)
 
 
@@ -51,6 +54,7 @@ class SummaryJsonTest(unittest.TestCase):
         self.assertEqual(s['tasks']['RAputOnLH']['started'], 3)
         self.assertEqual(s['run']['reason'], 'parts_delivered')
         self.assertEqual(s['errors'], [])
+        self.assertEqual(s['drive_watchdog'], [])
         self.assertTrue(all(not p for p in s['checks'].values()), s['checks'])
 
     def test_fault_numbers(self):
@@ -58,6 +62,8 @@ class SummaryJsonTest(unittest.TestCase):
         self.assertEqual(s['parts_stored'], 2)
         self.assertEqual(len(s['errors']), 1)
         self.assertEqual(len(s['faults']), 1)
+        self.assertEqual([d['resource'] for d in s['drive_watchdog']],
+                         ['RobotA', 'RobotB', 'RAgripper', 'BeltA'])
         self.assertEqual(s['modes'][-1]['mode'], 'aborted')
 
 

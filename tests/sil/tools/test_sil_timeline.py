@@ -154,6 +154,23 @@ class ErrorLineTest(unittest.TestCase):
             self.assertEqual(image.pixel(x, y), sil_timeline.RED, y)
 
 
+class FaultLaneTest(unittest.TestCase):
+    """The fault lane marks the runner's fault and drive_watchdog records, and
+    nothing of a normal run (its brake_state records included)."""
+
+    def lane(self, variant):
+        log = sil_log.read_log(lib.fixture_path(variant))
+        kinds = dict(sil_timeline.LANES)['fault']
+        return [r for _, r, _, _ in sil_timeline.lane_events(sil_timeline.Layout(log, 1600), log, kinds)]
+
+    def test_nothing_on_a_normal_run(self):
+        self.assertEqual(self.lane('good'), [])
+
+    def test_one_marker_per_resource_the_watchdog_stopped(self):
+        self.assertEqual([(r['ev'], r['resource']) for r in self.lane('fault')],
+                         [('drive_watchdog', res) for res in ('RobotA', 'RobotB', 'RAgripper', 'BeltA')])
+
+
 class OddLogsTest(unittest.TestCase):
     def test_no_resource_row_no_joints_no_run_end(self):
         log = [rec(0.0, 'firmware', 'start', exec='H', task='H', resource=''),

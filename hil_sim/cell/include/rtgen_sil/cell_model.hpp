@@ -94,10 +94,15 @@ enum class ResourceKind { kManipulator, kConveyor, kGripper, kFixture, kSensor }
 ///                                                  the part came to rest there (20 ms)
 ///   part_stored    part, where = place             a place took it from the arm
 ///   fault_injected detail = what                   stick_sensor, remove_part, ...
-///   brakes         where = arm, detail = engaged (why) | released
+///   brake_state    where = arm, detail = engaged | released
+///                                                  the brakes of this step differ from
+///                                                  the last step's: at most one per arm
+///                                                  and step, tick() before the step (the
+///                                                  tick of the command that caused it);
+///                                                  none at load (every arm starts braked)
 ///   arm_contact    where = arm, detail = obstacle  a link started touching an obstacle
 struct CellEvent {
-  std::uint64_t tick = 0;  ///< tick() after the step in which it happened (0: at load)
+  std::uint64_t tick = 0;  ///< tick() after the step in which it happened (0: at load; brake_state: above)
   std::string kind;
   std::string part;
   std::string where;

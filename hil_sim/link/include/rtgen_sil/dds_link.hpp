@@ -8,11 +8,13 @@
 //   rtgen_sil_firmware_info  firmware -> all    reliable, keep-last 1, transient-local
 //   rtgen_sil_events         firmware -> all    reliable, keep-all
 //
-// Every writer declares automatic liveliness with a 1 s lease, so that a
-// monitor sees a dead peer; the lock-step exchange itself detects a lost peer
-// by its own wait timeout (faster than any lease). The lock-step pattern
-// (DESIGN.md): the cell writes state(k) and waits for command(k); the firmware
-// waits for state(k), reacts, writes command(k). One round trip per tick.
+// The state, command and event writers declare automatic liveliness with a 1 s
+// lease, so that a monitor sees a dead peer; the firmware-info writer has no
+// lease (written once, transient-local: its liveliness would say nothing). The
+// lock-step exchange itself detects a lost peer by its own wait timeout (faster
+// than any lease). The lock-step pattern (docs/sil.md, "The link"): the cell
+// writes state(k) and waits for command(k); the firmware waits for state(k),
+// reacts, writes command(k). One round trip per tick.
 //
 // Not thread-safe: one thread per process uses it. Errors are returned, never
 // thrown past open().
