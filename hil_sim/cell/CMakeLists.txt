@@ -8,12 +8,16 @@ find_package(yaml-cpp REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_library(rtgen_sil_cell STATIC
+  src/cell_arms.cpp
   src/cell_assembly.cpp
+  src/cell_belts.cpp
   src/cell_contacts.cpp
   src/cell_faults.cpp
+  src/cell_fixtures.cpp
   src/cell_model.cpp
   src/cell_model_impl.cpp
   src/cell_parts.cpp
+  src/cell_sensors.cpp
   src/cell_spec_loader.cpp
   src/dh_chain.cpp
   src/inertia_regularisation.cpp

@@ -187,6 +187,25 @@ const std::string& CellModelImpl::unit_id(const PartRecord& part) const {
   return part.assembly != kNoIndex ? assemblies_[part.assembly].id : part.id;
 }
 
+/// The kind pairs that do not collide (an insert and its base) and the counters.
+void CellModelImpl::init_assemblies() {
+  const CellLayout& L = spec_.layout;
+  assembly_count_.assign(L.assemblies.size(), 0);
+  if (L.assemblies.empty()) return;
+  const std::size_t n = L.parts.size();
+  kinds_collide_.assign(n * n, 1);
+  auto kind_index = [&](const std::string& name) {
+    for (std::size_t k = 0; k < n; ++k) {
+      if (L.parts[k].name == name) return k;
+    }
+    return kNoIndex;
+  };
+  for (const AssemblyLayout& a : L.assemblies) {
+    const std::size_t base = kind_index(a.base), insert = kind_index(a.insert);
+    kinds_collide_[base * n + insert] = kinds_collide_[insert * n + base] = 0;
+  }
+}
+
 // ---- Their sensors ---------------------------------------------------------------
 
 bool CellModelImpl::insertion_in_place(const SensorLayout& sensor, std::size_t k) const {

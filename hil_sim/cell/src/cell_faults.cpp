@@ -64,14 +64,9 @@ void CellModelImpl::add_obstacle(const WorldBox& box) {
   ObstacleState obstacle;
   obstacle.box = box;
   if (obstacle.box.name.empty()) obstacle.box.name = "obstacle" + std::to_string(obstacles_.size() + 1);
-  obstacle.geom = dCreateBox(space_, box.size[0], box.size[1], box.size[2]);
-  dGeomSetPosition(obstacle.geom, box.center[0], box.center[1], box.center[2]);
-  dMatrix3 R;
-  to_ode(Eigen::AngleAxisd(box.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix(), R);
-  dGeomSetRotation(obstacle.geom, R);
-  dGeomSetData(obstacle.geom, tag(GeomKind::kObstacle, obstacles_.size()));
-  dGeomSetCategoryBits(obstacle.geom, kCategoryObstacle);
-  dGeomSetCollideBits(obstacle.geom, kCategoryPart | kCategoryArm);
+  obstacle.geom = make_box(space_, Eigen::Vector3d(box.center[0], box.center[1], box.center[2]),
+                           Eigen::Vector3d(box.size[0], box.size[1], box.size[2]), box.yaw);
+  classify_geom(obstacle.geom, GeomKind::kObstacle, obstacles_.size(), kCategoryObstacle, kCategoryPart | kCategoryArm);
   obstacles_.push_back(obstacle);
   wake_parts_on("");
   std::ostringstream detail;

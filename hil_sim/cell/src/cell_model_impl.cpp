@@ -11,10 +11,7 @@
 namespace rtgen_sil::internal {
 namespace {
 
-constexpr std::size_t kMaxFixtureContacts = 256;
-constexpr double kSettleTime = 0.02;     // s on one support before part_on
-constexpr double kBeamMargin = 0.02;     // m: the photocell beam starts this far outside the belt
-constexpr double kEndStopDepth = 0.01;   // m: thickness of the end stop plate
+constexpr double kSettleTime = 0.02;  // s on one support before part_on
 
 void check_finite(const rtgen_rt::ActuatorCommand& command, const std::string& resource) {
   for (std::uint8_t i = 0; i < command.axis_count && i < rtgen_rt::kMaxAxes; ++i) {
@@ -67,143 +64,36 @@ Frame to_frame(const Eigen::Isometry3d& pose) {
   return out;
 }
 
-dGeomID make_box(dSpaceID space, const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double yaw) {
-  dGeomID geom = dCreateBox(space, size.x(), size.y(), size.z());
-  dGeomSetPosition(geom, centre.x(), centre.y(), centre.z());
-  dMatrix3 R;
-  to_ode(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix(), R);
-  dGeomSetRotation(geom, R);
-  return geom;
-}
-
 }  // namespace
 
 // ---- Construction ------------------------------------------------------------
 
 CellModelImpl::CellModelImpl(CellSpec spec) : spec_(std::move(spec)) {
-  const CellLayout& L = spec_.layout;
-  const double h = L.physics.step_s;
+  build_world();
+  build_arms();      // cell_arms.cpp
+  build_grippers();
+  build_belts();     // cell_belts.cpp
+  build_fixtures();  // cell_fixtures.cpp
+  init_assemblies(); // cell_assembly.cpp
+  build_sensors();   // cell_sensors.cpp
+  spawn_parts();     // cell_parts.cpp
+  update_sensors();
+}
+
+/// The ODE world, its collision space and the floor.
+void CellModelImpl::build_world() {
+  const PhysicsLayout& physics = spec_.layout.physics;
   world_ = dWorldCreate();
   dWorldSetGravity(world_, spec_.gravity[0], spec_.gravity[1], spec_.gravity[2]);
-  dWorldSetERP(world_, L.physics.erp);
-  dWorldSetCFM(world_, L.physics.cfm);
+  dWorldSetERP(world_, physics.erp);
+  dWorldSetCFM(world_, physics.cfm);
   dWorldSetAutoDisableFlag(world_, 0);
   dWorldSetContactSurfaceLayer(world_, 0.0005);
   space_ = dSimpleSpaceCreate(nullptr);
   contacts_ = dJointGroupCreate(0);
-  settle_steps_ = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::lround(kSettleTime / h)));
-
+  settle_steps_ = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::lround(kSettleTime / physics.step_s)));
   floor_ = dCreatePlane(space_, 0.0, 0.0, 1.0, 0.0);
-  dGeomSetData(floor_, tag(GeomKind::kFloor, 0));
-  dGeomSetCategoryBits(floor_, kCategoryStatic);
-  dGeomSetCollideBits(floor_, kCategoryPart);
-
-  for (std::size_t a = 0; a < L.arms.size(); ++a) {
-    ArmState state;
-    state.arm = std::make_unique<OdeArm>(world_, space_, spec_.arm_robots[a], L.arms[a], L.physics, notes_);
-    for (std::size_t r = 0; r < spec_.resources.size(); ++r) {
-      if (spec_.resources[r].kind == ResourceKind::kManipulator && spec_.resources[r].index == a) state.resource = r;
-    }
-    for (std::size_t p = 0; p < L.places.size(); ++p) {
-      if (L.places[p].name == L.arms[a].release_at) state.place = p;
-    }
-    for (dGeomID geom : state.arm->geoms()) {
-      dGeomSetData(geom, tag(GeomKind::kArmLink, a));
-      dGeomSetCategoryBits(geom, kCategoryArm);
-      dGeomSetCollideBits(geom, kCategoryObstacle);
-    }
-    arms_.push_back(std::move(state));
-  }
-  for (const GripperEntry& entry : spec_.grippers) {
-    GripperState gripper;
-    gripper.name = entry.name;
-    gripper.arm = entry.arm;
-    arms_[entry.arm].gripper = grippers_.size();
-    grippers_.push_back(gripper);
-  }
-  for (std::size_t b = 0; b < L.conveyors.size(); ++b) {
-    const ConveyorLayout& c = L.conveyors[b];
-    BeltState belt;
-    belt.layout = c;
-    const Eigen::Vector3d from(c.from[0], c.from[1], c.top);
-    belt.end = Eigen::Vector3d(c.to[0], c.to[1], c.top);
-    belt.length = (belt.end - from).norm();
-    belt.dir = (belt.end - from) / belt.length;
-    const double yaw = std::atan2(belt.dir.y(), belt.dir.x());
-    belt.box = make_box(space_, 0.5 * (from + belt.end) - 0.5 * c.thickness * Eigen::Vector3d::UnitZ(),
-                        Eigen::Vector3d(belt.length, c.width, c.thickness), yaw);
-    dGeomSetData(belt.box, tag(GeomKind::kBelt, b));
-    dGeomSetCategoryBits(belt.box, kCategoryStatic);
-    dGeomSetCollideBits(belt.box, kCategoryPart);
-    if (c.end_stop_height > 0.0) {
-      const double height = c.thickness + c.end_stop_height;
-      const Eigen::Vector3d centre = belt.end + 0.5 * kEndStopDepth * belt.dir +
-                                     (0.5 * height - c.thickness) * Eigen::Vector3d::UnitZ();
-      belt.stop = make_box(space_, centre, Eigen::Vector3d(kEndStopDepth, c.width, height), yaw);
-      dGeomSetData(belt.stop, tag(GeomKind::kBeltStop, b));
-      dGeomSetCategoryBits(belt.stop, kCategoryStatic);
-      dGeomSetCollideBits(belt.stop, kCategoryPart);
-    }
-    belts_.push_back(belt);
-  }
-  for (std::size_t f = 0; f < L.fixtures.size(); ++f) {
-    const FixtureLayout& fixture = L.fixtures[f];
-    const Eigen::Vector3d size(fixture.size[0], fixture.size[1], fixture.size[2]);
-    const Eigen::Vector3d top(fixture.position[0], fixture.position[1], fixture.position[2]);
-    dGeomID geom = make_box(space_, top - 0.5 * size.z() * Eigen::Vector3d::UnitZ(), size, 0.0);
-    dGeomSetData(geom, tag(GeomKind::kFixture, f));
-    dGeomSetCategoryBits(geom, kCategoryStatic);
-    dGeomSetCollideBits(geom, kCategoryPart);
-    fixtures_.push_back(geom);
-  }
-  fixture_force_.assign(fixtures_.size(), 0.0);
-  fixture_locked_.assign(fixtures_.size(), -1);
-  for (const ResourceEntry& entry : spec_.resources) {
-    if (entry.kind == ResourceKind::kFixture && entry.index < fixture_locked_.size()) fixture_locked_[entry.index] = 0;
-  }
-  init_assemblies();
-  feedback_.resize(kMaxFixtureContacts);
-  fixture_contacts_.reserve(kMaxFixtureContacts);
-
-  for (const SensorLayout& layout : L.sensors) {
-    SensorState sensor;
-    sensor.layout = layout;
-    switch (layout.kind) {
-      case SensorKind::kPhotocell: {
-        for (std::size_t b = 0; b < belts_.size(); ++b) {
-          if (belts_[b].layout.name == layout.target) sensor.target = b;
-        }
-        const BeltState& belt = belts_[sensor.target];
-        const Eigen::Vector3d across = Eigen::Vector3d::UnitZ().cross(belt.dir);
-        const double half = 0.5 * belt.layout.width + kBeamMargin;
-        const Eigen::Vector3d start = belt.end - layout.from_end * belt.dir + layout.height * Eigen::Vector3d::UnitZ() -
-                                      half * across;
-        sensor.ray = dCreateRay(nullptr, 2.0 * half);
-        dGeomRaySet(sensor.ray, start.x(), start.y(), start.z(), across.x(), across.y(), across.z());
-        break;
-      }
-      case SensorKind::kWeight:
-      case SensorKind::kForce:
-        for (std::size_t f = 0; f < L.fixtures.size(); ++f) {
-          if (L.fixtures[f].name == layout.target) sensor.target = f;
-        }
-        break;
-      case SensorKind::kInsertion:
-      case SensorKind::kAssembled:
-        for (std::size_t k = 0; k < L.assemblies.size(); ++k) {
-          if (L.assemblies[k].name == layout.target) sensor.target = k;
-        }
-        break;
-      case SensorKind::kProximity:
-        for (std::size_t a = 0; a < L.arms.size(); ++a) {
-          if (L.arms[a].name == layout.target) sensor.target = a;
-        }
-        break;
-    }
-    sensors_.push_back(sensor);
-  }
-  spawn_parts();
-  update_sensors();
+  classify_geom(floor_, GeomKind::kFloor, 0, kCategoryStatic, kCategoryPart);
 }
 
 CellModelImpl::~CellModelImpl() {
@@ -216,43 +106,20 @@ CellModelImpl::~CellModelImpl() {
   if (world_ != nullptr) dWorldDestroy(world_);  // and the bodies and joints
 }
 
-/// The kind pairs that do not collide (an insert and its base) and the counters.
-void CellModelImpl::init_assemblies() {
-  const CellLayout& L = spec_.layout;
-  assembly_count_.assign(L.assemblies.size(), 0);
-  if (L.assemblies.empty()) return;
-  const std::size_t n = L.parts.size();
-  kinds_collide_.assign(n * n, 1);
-  auto kind_index = [&](const std::string& name) {
-    for (std::size_t k = 0; k < n; ++k) {
-      if (L.parts[k].name == name) return k;
-    }
-    return kNoIndex;
-  };
-  for (const AssemblyLayout& a : L.assemblies) {
-    const std::size_t base = kind_index(a.base), insert = kind_index(a.insert);
-    kinds_collide_[base * n + insert] = kinds_collide_[insert * n + base] = 0;
-  }
-}
-
 GeomTag* CellModelImpl::tag(GeomKind kind, std::size_t index) {
   tags_.push_back(GeomTag{kind, index});
   return &tags_.back();
 }
 
-void CellModelImpl::event(std::string kind, std::string part, std::string where, std::string detail) {
-  events_.push_back(CellEvent{tick_, std::move(kind), std::move(part), std::move(where), std::move(detail)});
+void CellModelImpl::classify_geom(dGeomID geom, GeomKind kind, std::size_t index, unsigned long category,
+                                  unsigned long collide_with) {
+  dGeomSetData(geom, tag(kind, index));
+  dGeomSetCategoryBits(geom, category);
+  dGeomSetCollideBits(geom, collide_with);
 }
 
-/// One brake_state event per arm whose brakes this step differs from the last
-/// step's: commands given between two steps may flip them several times.
-void CellModelImpl::report_brake_changes() {
-  for (ArmState& arm : arms_) {
-    const bool braked = arm.arm->braked();
-    if (braked == arm.braked_last_step) continue;
-    arm.braked_last_step = braked;
-    event("brake_state", "", arm.arm->name(), braked ? "engaged" : "released");
-  }
+void CellModelImpl::event(std::string kind, std::string part, std::string where, std::string detail) {
+  events_.push_back(CellEvent{tick_, std::move(kind), std::move(part), std::move(where), std::move(detail)});
 }
 
 std::vector<CellEvent> CellModelImpl::take_events() {
@@ -374,69 +241,6 @@ void CellModelImpl::step() {
   update_grasps();
   update_sleep();
   update_sensors();
-}
-
-// ---- Sensors -----------------------------------------------------------------
-
-void CellModelImpl::update_sensors() {
-  const double h = step_s();
-  for (std::size_t s = 0; s < sensors_.size(); ++s) {
-    SensorState& sensor = sensors_[s];
-    switch (sensor.layout.kind) {
-      case SensorKind::kPhotocell: {
-        bool cut = false;
-        for (PartRecord& part : parts_) {
-          if (part.cuts_beam.size() != sensors_.size()) part.cuts_beam.assign(sensors_.size(), false);
-          bool cuts = false;
-          if (part.state == PartState::kFree || part.state == PartState::kHeld) {
-            dContactGeom contact;
-            cuts = dCollide(sensor.ray, part.geom, 1, &contact, sizeof(dContactGeom)) > 0;
-          }
-          if (cuts && !part.cuts_beam[s]) {
-            event("part_arrived", part.id, belts_[sensor.target].layout.name, sensor.layout.name);
-          }
-          part.cuts_beam[s] = cuts;
-          cut = cut || cuts;
-        }
-        sensor.raw = cut ? 0.0 : 1.0;
-        sensor.value = sensor.raw;
-        break;
-      }
-      case SensorKind::kWeight:
-      case SensorKind::kForce: {
-        const double measured = fixture_force_[sensor.target];
-        if (sensor.layout.filter_s > 0.0) {
-          sensor.weight += (h / (sensor.layout.filter_s + h)) * (measured - sensor.weight);
-        } else {
-          sensor.weight = measured;
-        }
-        sensor.raw = sensor.weight;
-        if (sensor.layout.kind == SensorKind::kWeight) {
-          sensor.value = sensor.weight < sensor.layout.empty_below ? 1.0 : 0.0;
-        } else {
-          sensor.value = sensor.weight > sensor.layout.high_above ? 1.0 : 0.0;
-        }
-        break;
-      }
-      case SensorKind::kInsertion:
-        sensor.raw = insertion_in_place(sensor.layout, sensor.target) ? 1.0 : 0.0;
-        sensor.value = sensor.raw;
-        break;
-      case SensorKind::kAssembled:
-        sensor.raw = assembly_ready(sensor.target) ? 1.0 : 0.0;
-        sensor.value = sensor.raw;
-        break;
-      case SensorKind::kProximity:
-        sensor.raw = arms_[sensor.target].held_part != kNoIndex ? 1.0 : 0.0;
-        sensor.value = sensor.raw;
-        break;
-    }
-  }
-}
-
-double CellModelImpl::sensor_value(std::size_t sensor) const {
-  const SensorState& s = sensors_.at(sensor);
-  return s.stuck ? s.stuck_value : s.value;
 }
 
 // ---- Measurements and inspection --------------------------------------------

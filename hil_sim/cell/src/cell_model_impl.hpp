@@ -5,9 +5,13 @@
 //   arm links  collide with obstacles only (no self-collision, none with parts:
 //              a gripper reaches into a part, and the arms never meet in the cell);
 //   belts, belt end stops, fixtures, the floor and obstacles are static geoms.
-// The member functions are spread over cell_model_impl.cpp (construction, step,
-// sensors), cell_contacts.cpp (collisions), cell_parts.cpp (grasps, releases,
-// storage, where each part is) and cell_faults.cpp (fault injection).
+// The member functions are spread over one file per concern: cell_model_impl.cpp
+// (construction order, the world, commands, step, inspection), cell_arms.cpp
+// (arms, grippers, brake_state), cell_belts.cpp (conveyors), cell_fixtures.cpp
+// (fixture boxes), cell_sensors.cpp (sensors), cell_contacts.cpp (collisions),
+// cell_parts.cpp (spawning, grasps, releases, places and storage, where each
+// part is), cell_assembly.cpp (fixture locks, insertions) and cell_faults.cpp
+// (fault injection).
 //
 //===----------------------------------------------------------------------===//
 #ifndef RTGEN_SIL_CELL_SRC_CELL_MODEL_IMPL_HPP_
@@ -105,6 +109,15 @@ struct PartRecord {
   dJointFeedback clamp_force{};        ///< the clamp's force, part of the fixture's load
 };
 
+/// The index of the entry of `items` named `name` (the layout's names are unique), or kNoIndex.
+template <typename Named>
+std::size_t index_named(const std::vector<Named>& items, const std::string& name) {
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (items[i].name == name) return i;
+  }
+  return kNoIndex;
+}
+
 /// Two parts made one by an insertion (cell_assembly.cpp).
 struct AssemblyRecord {
   std::string id;                      ///< asm1, asm2 ...
@@ -175,6 +188,27 @@ class CellModelImpl {
   ArmState& arm_of(std::size_t resource, const char* what);
   const ArmState& arm_of(std::size_t resource, const char* what) const;
 
+  // cell_arms.cpp
+  void build_arms();
+  std::size_t manipulator_resource(std::size_t arm) const;
+  void build_grippers();
+  void report_brake_changes();
+
+  // cell_belts.cpp
+  void build_belts();
+  BeltState make_belt(std::size_t index);
+
+  // cell_fixtures.cpp
+  void build_fixtures();
+
+  // cell_sensors.cpp
+  void build_sensors();
+  SensorState make_sensor(const SensorLayout& layout) const;
+  void update_sensors();
+  double measure(std::size_t sensor);
+  bool beam_cut(std::size_t sensor);
+  double filter_load(SensorState& sensor) const;
+
   // cell_contacts.cpp
   static void near_callback(void* data, dGeomID a, dGeomID b);
   void collide_pair(dGeomID a, dGeomID b);
@@ -200,6 +234,7 @@ class CellModelImpl {
   Eigen::Vector3d grip_point(const PartRecord& part) const;
 
   // cell_assembly.cpp
+  void init_assemblies();
   void command_fixture(std::size_t fixture, const rtgen_rt::ActuatorCommand& command);
   void lock_fixture(std::size_t fixture);
   void centre_on_fixture(PartRecord& part, std::size_t fixture);
@@ -211,11 +246,12 @@ class CellModelImpl {
   const std::string& unit_id(const PartRecord& part) const;
 
   // cell_model_impl.cpp
-  void update_sensors();
-  void init_assemblies();
-  void report_brake_changes();
+  void build_world();
   void event(std::string kind, std::string part, std::string where, std::string detail);
   GeomTag* tag(GeomKind kind, std::size_t index);
+  /// Tags `geom` and puts it in collision category `category`, colliding with `collide_with`.
+  void classify_geom(dGeomID geom, GeomKind kind, std::size_t index, unsigned long category,
+                     unsigned long collide_with);
 
   // State, shared by the implementation files.
   OdeLibrary ode_;  // first: ODE is initialised before, closed after everything below

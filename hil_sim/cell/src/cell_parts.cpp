@@ -70,9 +70,8 @@ void CellModelImpl::spawn_kind(std::size_t kind) {
     set_body_pose(part.body, pose);
     part.geom = dCreateBox(space_, layout.size[0], layout.size[1], layout.size[2]);
     dGeomSetBody(part.geom, part.body);
-    dGeomSetData(part.geom, tag(GeomKind::kPart, parts_.size()));
-    dGeomSetCategoryBits(part.geom, kCategoryPart);
-    dGeomSetCollideBits(part.geom, kCategoryPart | kCategoryStatic | kCategoryObstacle);
+    classify_geom(part.geom, GeomKind::kPart, parts_.size(), kCategoryPart,
+                  kCategoryPart | kCategoryStatic | kCategoryObstacle);
     part.location = belt.layout.name;
     part.reported_on = belt.layout.name;
     part.settling = belt.layout.name;

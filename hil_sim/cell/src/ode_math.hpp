@@ -1,4 +1,4 @@
-//===- ode_math.hpp - Eigen <-> ODE conversions ---------------------*- C++ -*-===//
+//===- ode_math.hpp - Eigen <-> ODE conversions, box geoms ----------*- C++ -*-===//
 #ifndef RTGEN_SIL_CELL_SRC_ODE_MATH_HPP_
 #define RTGEN_SIL_CELL_SRC_ODE_MATH_HPP_
 
@@ -40,6 +40,16 @@ inline void set_body_pose(dBodyID body, const Eigen::Isometry3d& pose) {
   dBodySetRotation(body, R);
   const Eigen::Vector3d& p = pose.translation();
   dBodySetPosition(body, p.x(), p.y(), p.z());
+}
+
+/// A box geom in `space`: centre, edge lengths, turned by `yaw` about the world z.
+inline dGeomID make_box(dSpaceID space, const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double yaw) {
+  dGeomID geom = dCreateBox(space, size.x(), size.y(), size.z());
+  dGeomSetPosition(geom, centre.x(), centre.y(), centre.z());
+  dMatrix3 R;
+  to_ode(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix(), R);
+  dGeomSetRotation(geom, R);
+  return geom;
 }
 
 /// A rotation whose z axis is `direction` (unit).
