@@ -46,8 +46,7 @@ TEST(CellBrakeState, NothingAtLoadThoughTheArmsStartBraked) {
 
 TEST(CellBrakeState, TheFirstCommandReleasesOncePerArm) {
   auto cell = load_or_die(cell43_layout_path());
-  cell->take_events();
-  for (int k = 0; k < 20; ++k) {  // the firmware commands every tick
+  for (int k = 0; k < 20; ++k) {  // the firmware commands every tick, from tick 0
     hold_both(*cell);
     cell->step();
   }
