@@ -166,5 +166,18 @@ TEST(TraceCommand, ABadInputWordIsLocated) {
             kExitUsage);
 }
 
+
+TEST(BuildCommand, SvgAboveItsCapIsSkippedWithAHowToRaiseIt) {
+  const std::string dir = scratch("svg_cap");
+  const CliRun capped = run(build("fig9_one/fig9.tf", dir, {"--automaton", "--svg", "--svg-max-transitions", "2"}));
+  EXPECT_EQ(capped.status, kExitOk) << capped.err;
+  EXPECT_NE(capped.err.find("more than the 2 Graphviz lays out"), std::string::npos) << capped.err;
+  EXPECT_NE(capped.err.find("raise the cap with --svg-max-transitions N"), std::string::npos) << capped.err;
+  EXPECT_TRUE(fs::exists(fs::path(dir) / "fig9_one_fig9.dot"));
+  EXPECT_FALSE(fs::exists(fs::path(dir) / "fig9_one_fig9.svg"));
+  EXPECT_EQ(run(build("fig9_one/fig9.tf", dir, {"--automaton", "--svg", "--svg-max-transitions", "none"})).status,
+            kExitUsage);
+}
+
 }  // namespace
 }  // namespace rtgen

@@ -30,8 +30,9 @@ void add_automaton_files(const CompiledApplication& compiled, const ExplicitAuto
             " states after minimisation)";
 }
 
-// Graphviz's layout takes minutes beyond a few thousand edges.
-constexpr std::size_t kMaxSvgTransitions = 1500;
+// Graphviz's layout takes minutes beyond a few thousand edges; --svg-max-transitions
+// raises the cap.
+constexpr std::size_t kDefaultMaxSvgTransitions = 1500;
 
 // The explicit automaton and its minimal form, explored once for both
 // --automaton and --backend table.
@@ -48,10 +49,11 @@ std::optional<ExploredAutomaton> explore_for_build(const CompiledApplication& co
   return ExploredAutomaton{std::move(*automaton), std::move(minimal)};
 }
 
-bool render_svg(const fs::path& dot, std::size_t transitions, std::ostream& err) {
-  if (transitions > kMaxSvgTransitions) {
+bool render_svg(const fs::path& dot, std::size_t transitions, std::size_t max_transitions, std::ostream& err) {
+  if (transitions > max_transitions) {
     err << "rtgen: warning: no SVG: the automaton has " << transitions << " transitions, more than the "
-        << kMaxSvgTransitions << " Graphviz lays out in reasonable time (the .dot is written)\n";
+        << max_transitions << " Graphviz lays out in reasonable time (the .dot is written; raise the cap with "
+        << "--svg-max-transitions N)\n";
     return true;
   }
   fs::path svg = dot;
@@ -89,6 +91,9 @@ int run_build(const CommandLine& line, std::ostream& out, std::ostream& err) {
     err << "rtgen: error: unknown backend '" << backend << "' (circuit, table)\n";
     return kExitUsage;
   }
+  const std::optional<std::size_t> svg_cap =
+      positive_integer_option(line, "--svg-max-transitions", kDefaultMaxSvgTransitions, err);
+  if (!svg_cap) return kExitUsage;
   std::optional<ExploredAutomaton> explored;
   if (line.has("--automaton") || backend == "table") {
     const std::optional<ExploreOptions> explore = explore_options_from(line, err);
@@ -140,7 +145,9 @@ int run_build(const CommandLine& line, std::ostream& out, std::ostream& err) {
   }
   if (!write_generated_files(dir.string(), files, err)) return kExitInputErrors;
   if (line.has("--automaton") && line.has("--svg") &&
-      !render_svg(dir / (name + ".dot"), explored->automaton.transitions.size(), err)) return kExitInputErrors;
+      !render_svg(dir / (name + ".dot"), explored->automaton.transitions.size(), *svg_cap, err)) {
+    return kExitInputErrors;
+  }
   out << "rtgen: " << name << ": " << compiled.program.execs.size() << " exec instances, "
       << compiled.netlist.registers.size() << " registers, " << compiled.netlist.live_gate_count()
       << " gates" << automaton_summary

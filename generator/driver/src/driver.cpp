@@ -19,13 +19,15 @@ constexpr const char* kUsage =
     "        parse and check a plan with its robot-task spec; exit 0 when clean,\n"
     "        1 when the inputs have errors (or warnings, with --werror)\n"
     "  build PLAN.tf --tasks SPEC.yaml -o DIR [--name APP] [--keep kir,netlist] [--strl]\n"
-    "        [--lower-exec] [--automaton [--max-states N] [--svg]] [--backend circuit|table]\n"
+    "        [--lower-exec] [--automaton [--max-states N] [--svg [--svg-max-transitions N]]]\n"
+    "        [--backend circuit|table]\n"
     "        [--control]\n"
     "        write the generated sources of the application into DIR:\n"
     "        APP_automaton.{hpp,cpp}; with --keep, the intermediate stages; with\n"
     "        --strl, APP.strl (Esterel v5; --lower-exec: exec as START/DONE signals);\n"
     "        with --automaton, the explicit automaton as APP.dot and APP.aut (and\n"
-    "        APP.svg through Graphviz with --svg), at most N states (default 100000);\n"
+    "        APP.svg through Graphviz with --svg, skipped above 1500 transitions unless\n"
+    "        --svg-max-transitions raises it), at most N states (default 100000);\n"
     "        --backend table: the automaton as table-driven C++ instead of the circuit;\n"
     "        --control: also the control laws and their glue, ROBOT_model.{hpp,cpp},\n"
     "        APP_control.{hpp,cpp} and APP_application.hpp (docs/control-codegen.md)\n"
@@ -55,7 +57,7 @@ const std::map<std::string, std::vector<OptionSpec>>& command_options() {
       {"build",
        {{"--tasks", true}, {"--robots", true}, {"-o", true}, {"--name", true}, {"--keep", true}, {"--strl", false},
         {"--lower-exec", false}, {"--automaton", false}, {"--max-states", true}, {"--svg", false},
-        {"--backend", true}, {"--control", false}}},
+        {"--svg-max-transitions", true}, {"--backend", true}, {"--control", false}}},
       {"trace",
        {{"--tasks", true}, {"--robots", true}, {"--inputs", true}, {"--engine", true}, {"--name", true},
         {"--max-states", true}}},

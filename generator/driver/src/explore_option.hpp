@@ -7,14 +7,21 @@
 #ifndef RTGEN_DRIVER_EXPLORE_OPTION_H_
 #define RTGEN_DRIVER_EXPLORE_OPTION_H_
 
+#include <cstddef>
 #include <optional>
 #include <ostream>
+#include <string>
 
 #include "commands.hpp"
 #include "compile_application.hpp"
 #include "rtgen/automaton/explicit_automaton.hpp"
 
 namespace rtgen {
+
+/// The value of `option` (a positive integer), `fallback` when it is not given;
+/// std::nullopt (and a usage message on `err`) when it is not a positive integer.
+std::optional<std::size_t> positive_integer_option(const CommandLine& line, const std::string& option,
+                                                   std::size_t fallback, std::ostream& err);
 
 /// The exploration caps given on the command line; std::nullopt (and a usage
 /// message on `err`) when --max-states is not a positive integer.
