@@ -3,7 +3,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(rtgen_test_support STATIC support/test_support.cpp support/reference_app.cpp support/engines.cpp support/random_traces.cpp support/random_plans.cpp)
+add_library(rtgen_test_support STATIC support/test_support.cpp support/reference_app.cpp support/engines.cpp support/random_traces.cpp support/random_plans.cpp support/random_kir.cpp)
 target_include_directories(rtgen_test_support PUBLIC support)
 target_link_libraries(rtgen_test_support PUBLIC rtgen_core GTest::gtest)
 target_compile_definitions(rtgen_test_support PUBLIC RTGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -4,6 +4,7 @@
 
 #include "rtgen/backend/automaton_to_cpp.hpp"
 #include "rtgen/backend/netlist_to_cpp.hpp"
+#include "rtgen/compile/lower_exec.hpp"
 #include "rtgen/control/control_codegen.hpp"
 #include "rtgen/driver/commands.hpp"
 #include "rtgen/driver/compile_application.hpp"
@@ -120,9 +121,10 @@ int run_build(const CommandLine& line, std::ostream& out, std::ostream& err) {
     files.push_back({name + ".netlist", print_netlist(compiled->program, compiled->netlist)});
   }
   if (line.has("--strl")) {
-    print_options.lower_exec = line.has("--lower-exec");
     print_options.source_comments = true;
-    files.push_back({name + ".strl", print_kir_module(compiled->program, print_options)});
+    const std::string strl = line.has("--lower-exec") ? print_kir_module(lower_exec(compiled->program).program, print_options)
+                                                      : print_kir_module(compiled->program, print_options);
+    files.push_back({name + ".strl", strl});
   }
   std::string automaton_summary;
   std::size_t transitions = 0;

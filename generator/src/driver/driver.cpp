@@ -23,7 +23,7 @@ constexpr const char* kUsage =
     "        [--control]\n"
     "        write the generated sources of the application into DIR:\n"
     "        APP_automaton.{hpp,cpp}; with --keep, the intermediate stages; with\n"
-    "        --strl, APP.strl (Esterel v5; --lower-exec: exec as START/DONE signals);\n"
+    "        --strl, APP.strl (Esterel v5; --lower-exec: exec as START/KILL/DONE signals);\n"
     "        with --automaton, the explicit automaton as APP.dot and APP.aut (and\n"
     "        APP.svg through Graphviz with --svg), at most N states (default 100000);\n"
     "        --backend table: the automaton as table-driven C++ instead of the circuit;\n"

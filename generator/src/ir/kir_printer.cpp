@@ -1,12 +1,88 @@
 //===- kir_printer.cpp - Kernel IR as Esterel v5 text ---------------------===//
 #include "rtgen/ir/kir_printer.hpp"
 
+#include <set>
+#include <vector>
+
 namespace rtgen {
 namespace {
 
+// Esterel v5 keywords: a name that is one gets a trailing underscore.
+bool is_esterel_keyword(const std::string& name) {
+  static const std::set<std::string> keywords = {
+      "abort", "and", "await", "call", "case", "combine", "constant", "copymodule", "do", "each", "else",
+      "elsif", "emit", "end", "every", "exec", "exit", "false", "function", "halt", "handle", "if",
+      "immediate", "in", "input", "inputoutput", "loop", "module", "not", "nothing", "or", "output",
+      "pause", "positive", "pre", "present", "procedure", "relation", "repeat", "return", "run", "sensor",
+      "signal", "suspend", "sustain", "task", "then", "tick", "timeout", "times", "trap", "true", "type",
+      "upto", "var", "watching", "weak", "when", "with"};
+  return keywords.count(name) != 0;
+}
+
+// One Esterel name per interface signal, condition value, return signal, task,
+// local signal and trap, all different: interface names first (they are what the
+// environment binds to), then locals and traps with their id appended (the IR
+// names need not be unique, the Esterel text must not shadow). A name taken
+// already gets underscores until it is free.
+class EsterelNames {
+public:
+  explicit EsterelNames(const KirProgram& program) {
+    signals_.resize(program.signals.size());
+    std::vector<bool> presence(program.signals.size(), false);
+    for (const KirCondition& c : program.conditions) {
+      if (c.presence < presence.size()) presence[c.presence] = true;
+    }
+    for (std::size_t s = 0; s < program.signals.size(); ++s) {
+      if (program.signals[s].kind != SignalKind::Local) signals_[s] = claim(esterel_identifier(program.signals[s].name));
+    }
+    for (const KirCondition& c : program.conditions) {
+      values_.push_back(c.presence < presence.size() ? signals_[c.presence]
+                                                     : claim("VAL_" + esterel_identifier(c.name)));
+    }
+    for (const KirExec& x : program.execs) {
+      returns_.push_back(claim("DONE_" + esterel_identifier(x.instance)));
+      tasks_.push_back(claim(esterel_identifier(x.instance)));
+    }
+    for (std::size_t s = 0; s < program.signals.size(); ++s) {
+      if (program.signals[s].kind == SignalKind::Local) {
+        signals_[s] = claim(esterel_identifier(program.signals[s].name) + "_" + std::to_string(s));
+      }
+    }
+    for (std::size_t t = 0; t < program.traps.size(); ++t) {
+      traps_.push_back(claim(esterel_identifier(program.traps[t].name) + "_" + std::to_string(t)));
+    }
+    presence_ = std::move(presence);
+  }
+
+  const std::string& signal(SignalId id) const { return signals_.at(id); }
+  const std::string& trap(TrapId id) const { return traps_.at(id); }
+  /// The valued input that carries condition c (its presence signal).
+  const std::string& value(ConditionId id) const { return values_.at(id); }
+  const std::string& done(ExecId id) const { return returns_.at(id); }
+  const std::string& task(ExecId id) const { return tasks_.at(id); }
+  /// A condition's presence signal is declared as its valued input, not as a pure one.
+  bool is_condition_presence(SignalId id) const { return id < presence_.size() && presence_[id]; }
+
+private:
+  std::string claim(std::string name) {
+    while (is_esterel_keyword(name) || taken_.count(name) != 0) name += "_";
+    taken_.insert(name);
+    return name;
+  }
+
+  std::set<std::string> taken_;
+  std::vector<std::string> signals_;
+  std::vector<std::string> traps_;
+  std::vector<std::string> values_;
+  std::vector<std::string> returns_;
+  std::vector<std::string> tasks_;
+  std::vector<bool> presence_;
+};
+
 class Printer {
 public:
-  Printer(const KirProgram& program, const KirPrintOptions& options) : program_(program), options_(options) {}
+  Printer(const KirProgram& program, const EsterelNames& names, const KirPrintOptions& options)
+      : program_(program), names_(names), options_(options) {}
 
   std::string run(const KirNode& node, int indent) {
     print(node, indent);
@@ -14,13 +90,8 @@ public:
   }
 
 private:
-  // Locals and traps get their id appended: the IR names need not be unique, the
-  // Esterel text must not shadow.
-  std::string signal(SignalId id) const {
-    const KirSignal& s = program_.signals.at(id);
-    return esterel_identifier(s.name) + (s.kind == SignalKind::Local ? "_" + std::to_string(id) : "");
-  }
-  std::string trap(TrapId id) const { return esterel_identifier(program_.traps.at(id).name) + "_" + std::to_string(id); }
+  const std::string& signal(SignalId id) const { return names_.signal(id); }
+  const std::string& trap(TrapId id) const { return names_.trap(id); }
 
   void line(int indent, const std::string& text) {
     out_.append(static_cast<std::size_t>(indent) * 2, ' ');
@@ -60,8 +131,7 @@ private:
         line(indent, "end present");
         return;
       case KirKind::IfValue:
-        line(indent, std::string("if ") + (node.negated ? "not " : "") + "?VAL_" +
-                         esterel_identifier(program_.conditions.at(node.condition).name) + " then");
+        line(indent, std::string("if ") + (node.negated ? "not " : "") + "?" + names_.value(node.condition) + " then");
         print(*node.children[0], indent + 1);
         line(indent, "else");
         print(*node.children[1], indent + 1);
@@ -108,16 +178,11 @@ private:
   }
 
   void print_exec(const KirNode& node, int indent) {
-    const std::string instance = esterel_identifier(program_.execs.at(node.exec).instance);
-    if (options_.lower_exec) {
-      line(indent, "emit START_" + instance + ";");
-      line(indent, "await DONE_" + instance);
-    } else {
-      line(indent, "exec " + instance + "() () return DONE_" + instance);
-    }
+    line(indent, "exec " + names_.task(node.exec) + "() () return " + names_.done(node.exec));
   }
 
   const KirProgram& program_;
+  const EsterelNames& names_;
   const KirPrintOptions& options_;
   std::string out_;
 };
@@ -133,34 +198,32 @@ std::string esterel_identifier(const std::string& name) {
 }
 
 std::string print_kir(const KirProgram& program, const KirNode& node, const KirPrintOptions& options) {
-  return Printer(program, options).run(node, 0);
+  const EsterelNames names(program);
+  return Printer(program, names, options).run(node, 0);
 }
 
+// Interface declarations, each name once: pure inputs, the valued input of each
+// condition (VAL_c, read as `present VAL_c` and `?VAL_c`), the return signal of
+// each task, outputs, tasks.
 std::string print_kir_module(const KirProgram& program, const KirPrintOptions& options) {
+  const EsterelNames names(program);
   std::string out = "% Generated by rtgen: the kernel Esterel translation of the plan (DO NOT EDIT) %\n";
   out += "module M_" + esterel_identifier(program.name) + " :\n";
-  std::string inputs;
-  for (const KirSignal& s : program.signals) {
-    if (s.kind == SignalKind::Input) inputs += "input " + esterel_identifier(s.name) + ";\n";
-  }
-  for (const KirCondition& c : program.conditions) inputs += "input VAL_" + esterel_identifier(c.name) + " : boolean;\n";
-  std::string outputs;
-  for (const KirSignal& s : program.signals) {
-    if (s.kind == SignalKind::Output) outputs += "output " + esterel_identifier(s.name) + ";\n";
-  }
-  std::string tasks;
-  for (const KirExec& x : program.execs) {
-    const std::string instance = esterel_identifier(x.instance);
-    if (options.lower_exec) {
-      inputs += "input DONE_" + instance + ";\n";
-      outputs += "output START_" + instance + ";\n";
-    } else {
-      inputs += "return DONE_" + instance + ";\n";
-      tasks += "task " + instance + " () ();\n";
+  for (std::size_t s = 0; s < program.signals.size(); ++s) {
+    const auto id = static_cast<SignalId>(s);
+    if (program.signals[s].kind == SignalKind::Input && !names.is_condition_presence(id)) {
+      out += "input " + names.signal(id) + ";\n";
     }
   }
-  out += inputs + outputs + tasks;
-  if (program.body) out += Printer(program, options).run(*program.body, 0);
+  for (std::size_t c = 0; c < program.conditions.size(); ++c) {
+    out += "input " + names.value(static_cast<ConditionId>(c)) + " : boolean;\n";
+  }
+  for (std::size_t x = 0; x < program.execs.size(); ++x) out += "return " + names.done(static_cast<ExecId>(x)) + ";\n";
+  for (std::size_t s = 0; s < program.signals.size(); ++s) {
+    if (program.signals[s].kind == SignalKind::Output) out += "output " + names.signal(static_cast<SignalId>(s)) + ";\n";
+  }
+  for (std::size_t x = 0; x < program.execs.size(); ++x) out += "task " + names.task(static_cast<ExecId>(x)) + " () ();\n";
+  if (program.body) out += Printer(program, names, options).run(*program.body, 0);
   out += "end module\n";
   return out;
 }

@@ -2,9 +2,11 @@
 //
 // The kernel IR is printed in Esterel v5 syntax: `rtgen build --keep=kir` dumps
 // it for reading, and `rtgen build --strl` writes it as a complete module
-// (<app>.strl) that an Esterel v5 compiler accepts. With `lower_exec`, every
-// `exec x` becomes `emit START_x; await DONE_x` for compilers without tasks (kills
-// are then implicit: the await is simply preempted).
+// (<app>.strl) that an Esterel v5 compiler accepts: every name declared once
+// (interface, tasks, locals, traps), each condition as the valued input VAL_c.
+// `exec x` is printed as an Esterel task call; `rtgen build --strl --lower-exec`
+// prints the program lower_exec() made instead, which has no exec
+// (compile/lower_exec.hpp, docs/esterel-export.md).
 //
 //===----------------------------------------------------------------------===//
 #ifndef RTGEN_IR_KIR_PRINTER_H_
@@ -18,7 +20,6 @@
 namespace rtgen {
 
 struct KirPrintOptions {
-  bool lower_exec = false;     ///< exec → emit START_x; await DONE_x
   bool source_comments = true; ///< `% from plan.tf:12:5 ...` before translated constructs
   const SourceManager* sources = nullptr;  ///< for file names in source comments
 };
