@@ -242,7 +242,9 @@ private:
 
   KirNodePtr lower_exec_node(const KirNode& node, const Context& ctx) {
     const LoweredExecSignals& x = execs_.at(node.exec);
-    KirNodePtr lowered = kir::seq(start(x, ctx), wait(x, ctx));
+    KirNodePtr started = start(x, ctx);  // in this order: the new traps' ids, hence the text, do not
+    KirNodePtr waiting = wait(x, ctx);   // depend on the compiler's order of evaluation
+    KirNodePtr lowered = kir::seq(std::move(started), std::move(waiting));
     return annotate(std::move(lowered), node, "call " + in_.execs.at(node.exec).instance + " as START/KILL/DONE");
   }
 
