@@ -8,8 +8,9 @@
 // does not (a causality cycle of the lowering would). Corpora: 2,000 random traces
 // of every plan of plans/, 300 random plans, 1,000 random kernel programs (nested
 // traps, strong and weak aborts, suspends and loops around execs), and the exec
-// rule's cases written out. A negative control shows that the comparison catches
-// the naive `emit START_x; await DONE_x`.
+// rule's cases written out. The lowered program of every plan also compiles to an
+// acyclic circuit. A negative control shows that the comparison catches the naive
+// `emit START_x; await DONE_x`.
 //
 //===----------------------------------------------------------------------===//
 #include "rtgen/compile/lower_exec.hpp"
@@ -25,7 +26,9 @@
 #include "random_plans.hpp"
 #include "random_traces.hpp"
 #include "reference_app.hpp"
+#include "rtgen/compile/kir_to_netlist.hpp"
 #include "rtgen/ir/kir_interpreter.hpp"
+#include "rtgen/ir/netlist.hpp"
 #include "test_support.hpp"
 
 namespace rtgen {
@@ -132,6 +135,32 @@ TEST_P(LowerExecPlans, LoweredProgramIsTraceEquivalentOnTwoThousandTraces) {
   EXPECT_GT(c.starts, kTracesPerPlan) << "the traces hardly start anything in " << path;
   std::cout << name_of(path) << ": " << c.instants << " instants equal, " << c.starts << " starts, " << c.kills
             << " kills\n";
+}
+
+// rtgen's own circuit compiler rejects every static cycle, even one no reaction
+// sensitises (stricter than the constructive semantics, docs/compiler.md): the
+// lowered programs pass it too, so a compiler that wants an acyclic circuit
+// accepts them; and the circuit runs like the interpreter on them.
+TEST_P(LowerExecPlans, LoweredProgramCompilesToAnAcyclicCircuit) {
+  const std::string path = GetParam();
+  const auto app = testing::compile_app(testing::read_text(path), testing::read_text(testing::spec_of(path)), name_of(path));
+  ASSERT_TRUE(app->netlist) << app->errors;
+  const LoweredProgram lowered = lower_exec(app->program);
+  DiagEngine diags(app->sources);
+  const std::optional<Netlist> netlist = kir_to_netlist(lowered.program, diags, &app->sources);
+  std::ostringstream rendered;
+  diags.render(rendered);
+  ASSERT_TRUE(netlist) << rendered.str();
+  KirInterpreter interpreter(lowered.program);
+  NetlistSimulator circuit(lowered.program, *netlist);
+  for (const auto& trace : plan_traces(app->program, 7, 200)) {
+    interpreter.reset();
+    circuit.reset();
+    for (std::size_t i = 0; i < trace.size(); ++i) {
+      const InstantInput in = lowered_input(app->program, lowered, trace[i]);
+      ASSERT_EQ(circuit.react(in), interpreter.react(in)) << path << " instant " << i;
+    }
+  }
 }
 
 std::string plan_name(const ::testing::TestParamInfo<std::string>& info) {
