@@ -330,6 +330,21 @@ TEST(LowerExecRule, DoneAndATrapExitInTheSameInstantIsATermination) {
   EXPECT_EQ(run_lowered(h.program, {"", "E"}), (Lines{"START_x", "KILL_x TERMINATED"}));
 }
 
+// An exit outside its trap leaves every trap: the program ends (kir_interpreter).
+TEST(LowerExecRule, AnExitOutsideItsTrapEndsTheProgramAndKills) {
+  Hand h;
+  const TrapId nowhere = h.trap();
+  h.program.body = kir::par(h.exec("x"), kir::seq(kir::pause(), kir::exit(nowhere)));
+  EXPECT_EQ(run_lowered(h.program, {"", ""}), (Lines{"START_x", "KILL_x TERMINATED"}));
+  Hand at_once;
+  const TrapId t = at_once.trap();
+  at_once.program.body = kir::par(at_once.exec("x"), kir::exit(t));
+  EXPECT_EQ(run_lowered(at_once.program, {""}), (Lines{"TERMINATED"}));
+  KirInterpreter original(h.program);
+  EXPECT_EQ(format_outputs(h.program, original.react(InstantInput::empty_for(h.program))), "START_x");
+  EXPECT_EQ(format_outputs(h.program, original.react(InstantInput::empty_for(h.program))), "KILL_x TERMINATED");
+}
+
 // --- negative control ------------------------------------------------------------
 
 // The lowering `--lower-exec` printed before: `emit START_x; await DONE_x`, no KILL.

@@ -30,14 +30,14 @@ public:
     signals_.resize(program.signals.size());
     std::vector<bool> presence(program.signals.size(), false);
     for (const KirCondition& c : program.conditions) {
-      if (c.presence < presence.size()) presence[c.presence] = true;
+      if (c.presence < presence.size() && program.signals[c.presence].kind == SignalKind::Input) presence[c.presence] = true;
     }
     for (std::size_t s = 0; s < program.signals.size(); ++s) {
       if (program.signals[s].kind != SignalKind::Local) signals_[s] = claim(esterel_identifier(program.signals[s].name));
     }
     for (const KirCondition& c : program.conditions) {
-      values_.push_back(c.presence < presence.size() ? signals_[c.presence]
-                                                     : claim("VAL_" + esterel_identifier(c.name)));
+      values_.push_back(c.presence < presence.size() && presence[c.presence] ? signals_[c.presence]
+                                                                             : claim("VAL_" + esterel_identifier(c.name)));
     }
     for (const KirExec& x : program.execs) {
       returns_.push_back(claim("DONE_" + esterel_identifier(x.instance)));
