@@ -28,6 +28,7 @@
 #include "reference_app.hpp"
 #include "rtgen/compile/kir_to_netlist.hpp"
 #include "rtgen/ir/kir_interpreter.hpp"
+#include "rtgen/ir/kir_printer.hpp"
 #include "rtgen/ir/netlist.hpp"
 #include "test_support.hpp"
 
@@ -328,6 +329,38 @@ TEST(LowerExecRule, DoneAndATrapExitInTheSameInstantIsATermination) {
                                          kir::loop(kir::seq(kir::pause(), kir::present(e, kir::exit(t), kir::nothing())))));
   EXPECT_EQ(run_lowered(h.program, {"", "E DONE_x"}), (Lines{"START_x", "TERMINATED"}));
   EXPECT_EQ(run_lowered(h.program, {"", "E"}), (Lines{"START_x", "KILL_x TERMINATED"}));
+}
+
+// A condition reads false until its first value, then the last value received,
+// including the one that arrives in the instant; the lowered program does not
+// read ?VAL_c before VAL_c arrived (undefined in Esterel).
+TEST(LowerExecRule, AConditionIsFalseUntilItsFirstValue) {
+  Hand h;
+  const SignalId arrives = h.input("VAL_c");
+  h.program.conditions.push_back({"c", arrives});
+  const SignalId yes = h.program.add_signal("YES", SignalKind::Output);
+  const SignalId no = h.program.add_signal("NO", SignalKind::Output);
+  h.program.body = kir::loop(kir::seq(kir::if_value(0, false, kir::emit(yes), kir::emit(no)), kir::pause()));
+  const LoweredProgram lowered = lower_exec(h.program);
+  KirInterpreter original(h.program);
+  KirInterpreter engine(lowered.program);
+  const std::vector<int> values = {-1, 1, -1, 0, -1, 1, 1, 0};  // -1: no value in that instant
+  std::string outputs;
+  for (const int v : values) {
+    InstantInput in = InstantInput::empty_for(h.program);
+    if (v >= 0) in.set_value(h.program, 0, v == 1);
+    const InstantOutput expected = original.react(in);
+    const InstantOutput got = as_original(h.program, lowered, engine.react(lowered_input(h.program, lowered, in)));
+    EXPECT_EQ(got, expected);
+    outputs += format_outputs(h.program, got) + ";";
+  }
+  EXPECT_EQ(outputs, "NO;YES;YES;NO;NO;YES;YES;NO;");
+  // ?VAL_c only in the holder's two tests, each under `present VAL_c`.
+  const std::string text = print_kir(lowered.program, *lowered.program.body);
+  std::size_t reads = 0;
+  for (std::size_t at = text.find("?VAL_c"); at != std::string::npos; at = text.find("?VAL_c", at + 1)) ++reads;
+  EXPECT_EQ(reads, 2u) << text;
+  EXPECT_NE(text.find("present HOLDS_c_"), std::string::npos) << text;
 }
 
 // An exit outside its trap leaves every trap: the program ends (kir_interpreter).

@@ -12,6 +12,7 @@
 #include "rtgen/compile/lower_exec.hpp"
 
 #include <algorithm>
+#include <utility>
 #include <unordered_set>
 
 namespace rtgen {
@@ -68,17 +69,21 @@ public:
     }
     if (in_.body) {
       mark_execs(*in_.body);
+      holds_.assign(in_.conditions.size(), kNoId);
+      mark_values(*in_.body);
       Context ctx;
       std::vector<TrapId> traps;
+      KirNodePtr body;
       if (has_stray_exit(*in_.body, traps)) {
         // An exit outside its trap ends the program: make that a trap too.
         root_trap_ = out_.add_trap("PROGRAM");
         root_exited_ = out_.add_signal("EXITED_PROGRAM", SignalKind::Local);
         ctx.killers.push_back(root_exited_);
-        out_.body = kir::signal(root_exited_, kir::trap(root_trap_, lower(*in_.body, ctx)));
+        body = kir::signal(root_exited_, kir::trap(root_trap_, lower(*in_.body, ctx)));
       } else {
-        out_.body = lower(*in_.body, ctx);
+        body = lower(*in_.body, ctx);
       }
+      out_.body = with_value_holders(std::move(body));
     }
     result.program = std::move(out_);
     result.execs = std::move(execs_);
@@ -95,6 +100,18 @@ private:
     return found;
   }
   bool contains_exec(const KirNode& node) const { return with_exec_.count(&node) != 0; }
+
+  // Each condition an IfValue reads gets a local signal HOLDS_c, present while the
+  // current value is true (with_value_holders).
+  void mark_values(const KirNode& node) {
+    if (node.kind == KirKind::IfValue && node.condition < holds_.size() && holds_[node.condition] == kNoId) {
+      const KirCondition& c = in_.conditions[node.condition];
+      if (c.presence < in_.signals.size() && in_.signals[c.presence].kind == SignalKind::Input) {
+        holds_[node.condition] = out_.add_signal("HOLDS_" + c.name, SignalKind::Local);
+      }
+    }
+    for (const KirNodePtr& child : node.children) mark_values(*child);
+  }
 
   static bool has_stray_exit(const KirNode& node, std::vector<TrapId>& traps) {
     if (node.kind == KirKind::Exit) return std::find(traps.begin(), traps.end(), node.trap) == traps.end();
@@ -113,6 +130,7 @@ private:
       case KirKind::Exit: return lower_exit(node, ctx);
       case KirKind::Pause: return annotate(control_point(ctx), node);
       case KirKind::Trap: return lower_trap(node, ctx);
+      case KirKind::IfValue: return lower_if_value(node, ctx);
       case KirKind::Suspend:
         if (ctx.removing || contains_exec(node)) return lower_suspend(node, ctx);
         break;
@@ -171,6 +189,58 @@ private:
     ctx.killers.pop_back();
     ctx.traps.pop_back();
     return kir::signal(exited, annotate(kir::trap(node.trap, std::move(body)), node));
+  }
+
+  // `?VAL_c` is undefined in Esterel before the first VAL_c, false in rtgen: read
+  // the value from HOLDS_c instead (with_value_holders), which says the same
+  // (the current value: the one that arrives in this instant, else the last one).
+  KirNodePtr lower_if_value(const KirNode& node, Context& ctx) {
+    const SignalId holds = holds_.at(node.condition);
+    if (holds == kNoId) return copy(node, ctx);
+    KirNodePtr then_part = lower(*node.children[0], ctx);
+    KirNodePtr else_part = lower(*node.children[1], ctx);
+    if (node.negated) std::swap(then_part, else_part);
+    return annotate(kir::present(holds, std::move(then_part), std::move(else_part)), node);
+  }
+
+  // signal HOLDS_c in trap BODY in [ <holder of c> || ... || body ; exit BODY ] end end
+  // where the holder of c is
+  //   loop
+  //     trap BECAME_TRUE in loop present VAL_c then if ?VAL_c then exit BECAME_TRUE end end ; pause end end ;
+  //     trap BECAME_FALSE in loop emit HOLDS_c ; pause ; present VAL_c then if not ?VAL_c then exit BECAME_FALSE end end end end
+  //   end
+  // (?VAL_c is read only when VAL_c is present).
+  KirNodePtr with_value_holders(KirNodePtr body) {
+    std::vector<KirNodePtr> branches;
+    std::vector<SignalId> declared;
+    for (std::size_t c = 0; c < holds_.size(); ++c) {
+      if (holds_[c] == kNoId) continue;
+      branches.push_back(value_holder(static_cast<ConditionId>(c)));
+      declared.push_back(holds_[c]);
+    }
+    if (branches.empty()) return body;
+    const TrapId ended = out_.add_trap("BODY");
+    branches.push_back(kir::seq(std::move(body), kir::exit(ended)));
+    KirNodePtr result = kir::trap(ended, kir::par(std::move(branches)));
+    for (std::size_t d = declared.size(); d-- > 0;) result = kir::signal(declared[d], std::move(result));
+    return result;
+  }
+
+  KirNodePtr value_holder(ConditionId c) {
+    const SignalId arrives = in_.conditions[c].presence;
+    const TrapId became_true = out_.add_trap("BECAME_TRUE");
+    const TrapId became_false = out_.add_trap("BECAME_FALSE");
+    KirNodePtr wait_true = kir::trap(
+        became_true, kir::loop(kir::seq(then_only(arrives, kir::if_value(c, false, kir::exit(became_true), kir::nothing())),
+                                        kir::pause())));
+    std::vector<KirNodePtr> hold;
+    hold.push_back(kir::emit(holds_[c]));
+    hold.push_back(kir::pause());
+    hold.push_back(then_only(arrives, kir::if_value(c, true, kir::exit(became_false), kir::nothing())));
+    KirNodePtr hold_true = kir::trap(became_false, kir::loop(kir::seq(std::move(hold))));
+    KirNodePtr holder = kir::loop(kir::seq(std::move(wait_true), std::move(hold_true)));
+    holder->note = "value of " + in_.conditions[c].name + " (false until the first VAL_" + in_.conditions[c].name + ")";
+    return holder;
   }
 
   // The suspend disappears: its test moves to the control points of its body.
@@ -299,6 +369,7 @@ private:
   std::vector<LoweredExecSignals> execs_;
   std::vector<SignalId> exited_;  ///< by original TrapId: its EXITED signal, or kNoId
   std::unordered_set<const KirNode*> with_exec_;
+  std::vector<SignalId> holds_;  ///< by ConditionId: its HOLDS signal, or kNoId
   TrapId root_trap_ = kNoId;
   SignalId root_exited_ = kNoId;
 };

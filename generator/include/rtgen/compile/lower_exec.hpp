@@ -28,6 +28,9 @@
 //     (a waiting x emits KILL_x first); a suspend's test makes the control point
 //     pause again (a suspended x still emits KILL_x if a trap enclosing the
 //     suspend is exited). An immediate strong abort also tests S when entered.
+// Conditions: `?VAL_c` is undefined in Esterel before the first VAL_c (false in
+// rtgen), so each IfValue on c reads a local HOLDS_c instead, kept by a branch in
+// parallel with the program that reads ?VAL_c only when VAL_c is present.
 // Every test reads a signal the original program tested at the same instant and
 // the EXITED signals mirror exits the original executes, so the result is as
 // constructive as the original (docs/esterel-export.md).
