@@ -8,6 +8,7 @@
 #include "output_files.hpp"
 #include "rtgen/backend/automaton_to_cpp.hpp"
 #include "rtgen/backend/netlist_to_cpp.hpp"
+#include "rtgen/compile/lower_exec.hpp"
 #include "rtgen/control/control_codegen.hpp"
 #include "rtgen/driver/driver.hpp"
 #include "rtgen/ir/kir_printer.hpp"
@@ -125,9 +126,10 @@ int run_build(const CommandLine& line, std::ostream& out, std::ostream& err) {
     files.push_back({name + ".netlist", print_netlist(compiled.program, compiled.netlist)});
   }
   if (line.has("--strl")) {
-    print_options.lower_exec = line.has("--lower-exec");
     print_options.source_comments = true;
-    files.push_back({name + ".strl", print_kir_module(compiled.program, print_options)});
+    const std::string strl = line.has("--lower-exec") ? print_kir_module(lower_exec(compiled.program).program, print_options)
+                                                      : print_kir_module(compiled.program, print_options);
+    files.push_back({name + ".strl", strl});
   }
   std::string automaton_summary;
   if (line.has("--automaton")) {

@@ -24,7 +24,7 @@ constexpr const char* kUsage =
     "        [--control]\n"
     "        write the generated sources of the application into DIR:\n"
     "        APP_automaton.{hpp,cpp}; with --keep, the intermediate stages; with\n"
-    "        --strl, APP.strl (Esterel v5; --lower-exec: exec as START/DONE signals);\n"
+    "        --strl, APP.strl (Esterel v5; --lower-exec: exec as START/KILL/DONE signals);\n"
     "        with --automaton, the explicit automaton as APP.dot and APP.aut (and\n"
     "        APP.svg through Graphviz with --svg, skipped above 1500 transitions unless\n"
     "        --svg-max-transitions raises it), at most N states (default 100000);\n"
