@@ -215,12 +215,21 @@ class Firmware {
 
 }  // namespace
 
+constexpr const char* kUsage =
+    "usage: %s --domain N [--clock lockstep|realtime] [--link-timeout-ms T] [--dds-config FILE]\n";
+
 int main(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
+      std::printf(kUsage, argv[0]);
+      std::printf("Runs the generated application on a DDS HAL against the SIL cell on domain N (docs/sil.md).\n"
+                  "Exit status: 0 run over, 1 usage, 2 DDS or configuration error, 3 the cell never came or vanished.\n");
+      return 0;
+    }
+  }
   Options options;
   if (!parse_options(argc, argv, options)) {
-    std::fprintf(stderr,
-                 "usage: %s --domain N [--clock lockstep|realtime] [--link-timeout-ms T] [--dds-config FILE]\n",
-                 argv[0]);
+    std::fprintf(stderr, kUsage, argv[0]);
     return 1;
   }
   rtgen_sil::use_dds_config(options.dds_config);

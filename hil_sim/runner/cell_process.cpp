@@ -114,6 +114,8 @@ const char* mode_name(std::uint8_t mode) {
   }
 }
 
+constexpr int kFirmwareWaitSeconds = 30;
+
 class SilRun {
  public:
   SilRun(const Options& options, CellModel& cell, DdsLink& link) : options_(options), cell_(cell), link_(link) {}
@@ -123,10 +125,20 @@ class SilRun {
       std::fprintf(stderr, "rtgen_sil_cell: cannot write %s\n", options_.log_path.c_str());
       return 1;
     }
-    if (!link_.wait_for_peer(std::chrono::seconds(30)) ||
-        !link_.take_firmware_info(names_, std::chrono::seconds(30))) {
-      std::fprintf(stderr, "rtgen_sil_cell: no firmware on DDS domain %u\n", options_.domain);
+    // Said at once, so that a user whose firmware is not running sees what the
+    // cell waits for instead of a silent half minute.
+    std::fprintf(stderr, "rtgen_sil_cell: waiting for firmware on DDS domain %u (up to %d s) ...\n",
+                 options_.domain, kFirmwareWaitSeconds);
+    std::fflush(stderr);
+    if (!link_.wait_for_peer(std::chrono::seconds(kFirmwareWaitSeconds)) ||
+        !link_.take_firmware_info(names_, std::chrono::seconds(kFirmwareWaitSeconds))) {
+      std::fprintf(stderr, "rtgen_sil_cell: no firmware on DDS domain %u after %d s\n", options_.domain,
+                   kFirmwareWaitSeconds);
       return 3;
+    }
+    if (!options_.quiet) {
+      std::fprintf(stderr, "rtgen_sil_cell: firmware '%s' joined on DDS domain %u\n", names_.application.c_str(),
+                   options_.domain);
     }
     parts_goal_ = options_.parts >= 0 ? options_.parts : static_cast<int>(cell_.parts().size());
     log_.write(0U, 0.0, "runner", "run_start",
@@ -440,14 +452,33 @@ class SilRun {
 }  // namespace
 }  // namespace rtgen_sil
 
+constexpr const char* kUsage =
+    "usage: rtgen_sil_cell --layout CELL.yaml --domain N [--parts N] [--log FILE]\n"
+    "                      [--clock lockstep|realtime] [--max-sim-s S] [--fault KIND@T[:ARGS]]...\n"
+    "                      [--reply-timeout-ms T] [--drive-timeout-ms T] [--quiet]\n"
+    "Runs the ODE cell of CELL.yaml against a firmware process on DDS domain N (docs/sil.md).\n"
+    "Faults: link_cut@T:D, link_delay@T:D:US, sensor_stuck@T:NAME=V, part_missing@T:PART,\n"
+    "        joint_push@T:ARM:AXIS:TORQUE:D, obstacle@T:X,Y,Z,SX,SY,SZ\n"
+    "Exit status: 0 ended as it should, 1 usage/layout error, 2 DDS error, 3 no firmware, 4 timeout.\n";
+
+bool asks_for_help(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--help" || arg == "-h") return true;
+  }
+  return false;
+}
+
 int main(int argc, char** argv) {
+  if (asks_for_help(argc, argv)) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
   rtgen_sil::Options options;
   std::string error;
   if (!rtgen_sil::parse_options(argc, argv, options, error)) {
     std::fprintf(stderr, "rtgen_sil_cell: error: %s\n", error.c_str());
-    std::fprintf(stderr,
-                 "usage: rtgen_sil_cell --layout CELL.yaml --domain N [--parts N] [--log FILE] "
-                 "[--clock lockstep|realtime] [--max-sim-s S] [--fault KIND@T[:ARGS]]... [--quiet]\n");
+    std::fputs(kUsage, stderr);
     return 1;
   }
   auto cell = rtgen_sil::CellModel::load(options.layout, error);

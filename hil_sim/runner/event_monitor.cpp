@@ -27,6 +27,16 @@ const char* kind_name(std::uint8_t kind) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--help" || arg == "-h") {
+      std::printf("usage: %s --domain N [--seconds S]\n"
+                  "Prints the firmware events of a SIL session on DDS domain N by name; stops after S\n"
+                  "seconds (default 5) without an event.\n",
+                  argv[0]);
+      return 0;
+    }
+  }
   long domain = -1, idle_s = 5;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string arg = argv[i];

@@ -37,4 +37,13 @@ if(Python3_FOUND AND TARGET rtgen_sil_cell_process)
       set_tests_properties(sil.scenario.${scenario} PROPERTIES RUN_SERIAL TRUE)
     endif()
   endforeach()
+  # What a new user meets first: --help of every SIL executable, and a cell that
+  # says what it waits for (tests/sil/cli_test.py).
+  add_test(NAME sil.cli.help_exits_0_with_usage
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py help
+                   $<TARGET_FILE:rtgen_sil_cell_process> $<TARGET_FILE:rtgen_sil_firmware_cell43_par>
+                   $<TARGET_FILE:rtgen_sil_monitor>)
+  add_test(NAME sil.cli.cell_without_firmware_says_it_waits
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py waiting
+                   $<TARGET_FILE:rtgen_sil_cell_process> ${PROJECT_SOURCE_DIR}/hil_sim/cells/cell43.yaml ${domain})
 endif()
