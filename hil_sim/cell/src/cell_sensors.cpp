@@ -10,6 +10,8 @@
 //   insertion, assembled
 //              1 or 0 from the assembly's parts (cell_assembly.cpp, "Their sensors")
 //   proximity  1 while its arm holds a part
+// `invert: true` in the layout turns a sensor's value over (a normally-closed
+// switch, a light-on photocell); the raw value stays the physical one.
 // A stuck sensor (cell_faults.cpp) keeps its raw value; sensor_value() returns
 // the stuck one.
 //
@@ -31,13 +33,19 @@ dGeomID photocell_ray(const BeltState& belt, const SensorLayout& layout) {
   return ray;
 }
 
-/// The condition's truth value from the raw value (and the filtered load).
-double truth_value(const SensorState& sensor) {
+/// The kind's default polarity: the truth value from the raw value (and the filtered load).
+double default_truth_value(const SensorState& sensor) {
   switch (sensor.layout.kind) {
     case SensorKind::kWeight: return sensor.weight < sensor.layout.empty_below ? 1.0 : 0.0;
     case SensorKind::kForce: return sensor.weight > sensor.layout.high_above ? 1.0 : 0.0;
     default: return sensor.raw;
   }
+}
+
+/// The condition's truth value: the default polarity, or its opposite with `invert`.
+double truth_value(const SensorState& sensor) {
+  const double value = default_truth_value(sensor);
+  return sensor.layout.invert ? 1.0 - value : value;
 }
 
 }  // namespace

@@ -445,7 +445,7 @@ class LayoutReader {
     const std::string what = "sensor '" + name + "'";
     if (!check_keys(body, what,
                            {"kind", "belt", "fixture", "arm", "assembly", "from_end", "height", "empty_below",
-                            "filter", "high_above", "reach", "range"},
+                            "filter", "high_above", "reach", "range", "invert"},
                            {"kind"})) {
       return;
     }
@@ -497,6 +497,10 @@ class LayoutReader {
     }
     if (body["reach"] && sensor.kind == SensorKind::kInsertion) read_positive(body["reach"], what + " reach (m)", sensor.reach);
     if (body["range"] && sensor.kind == SensorKind::kInsertion) read_positive(body["range"], what + " range (m)", sensor.range);
+    if (body["invert"]) {
+      std::size_t invert = 0;
+      if (reader_.read_enum(body["invert"], what + " invert", {"false", "true"}, invert)) sensor.invert = invert == 1;
+    }
     spec_.layout.sensors.push_back(std::move(sensor));
   }
 

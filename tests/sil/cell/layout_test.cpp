@@ -147,8 +147,23 @@ INSTANTIATE_TEST_SUITE_P(
                   "'Storage' is not a place of the layout"},
         BadLayout{"missing_tasks", "tasks: /", "tasks: /nonexistent/", "/nonexistent/", "cannot read the task spec"},
         BadLayout{"bad_kind", "kind: weight", "kind: scale", "scale, fixture", "'scale' is not a valid sensor kind"},
+        BadLayout{"invert_not_boolean", "RA_prox:        { kind: proximity, arm: RobotA }",
+                  "RA_prox:        { kind: proximity, arm: RobotA, invert: yes }", "yes }",
+                  "invert"},
         BadLayout{"parts_overflow", "count: 4", "count: 9", "count: 9", "the parts do not fit on belt 'BeltA'"}),
     [](const ::testing::TestParamInfo<BadLayout>& info) { return std::string(info.param.name); });
+
+TEST(CellLayout, InvertTurnsASensorsValueOver) {
+  const std::string weight = "Weight_sensor:  { kind: weight, fixture: LeftHand, empty_below: 0.2, filter: 0.01 }";
+  const std::string beam = "BeltA_end_cell: { kind: photocell, belt: BeltA, from_end: 0.002, height: 0.01 }";
+  const auto plain = load_or_die(cell43_layout_path());
+  const auto inverted = load_or_die(write_variant(
+      "inverted_sensors.yaml", {{weight, weight.substr(0, weight.size() - 2) + ", invert: true }"},
+                                {beam, beam.substr(0, beam.size() - 2) + ", invert: false }"}}));
+  EXPECT_EQ(plain->sensor_value(kWeightSensor), 1.0);     // LeftHand empty
+  EXPECT_EQ(inverted->sensor_value(kWeightSensor), 0.0);  // the same state, the other polarity
+  EXPECT_EQ(inverted->sensor_value(kBeltAEndCell), 1.0);  // invert: false is the default
+}
 
 TEST(CellLayout, ErrorsInTheTaskSpecArePassedOn) {
   // A layout naming a broken spec reports the spec's own error, at the spec.

@@ -156,6 +156,7 @@ struct SensorLayout {
   double high_above = 30.0;          ///< force: threshold (N)
   double reach = 0.005;              ///< insertion: insert's centre within this of the seat's vertical (m) ...
   double range = 0.1;                ///< ... and at most this above the seat (m)
+  bool invert = false;               ///< report 1 where the kind's default polarity reports 0
 };
 
 /// A whole layout file, as read (paths resolved).
