@@ -59,6 +59,9 @@ endif()
 # The generator's stage libraries see only the stages below them (tests/layering/).
 add_subdirectory(layering)
 
+# The emitted code of a few representative plans against committed files (tests/golden/).
+add_subdirectory(golden)
+
 # target_runtime: execution machine, scheduler, visceral hold (tests/runtime/).
 if(TARGET rtgen_rt AND TARGET rtgen)
   add_subdirectory(runtime)
