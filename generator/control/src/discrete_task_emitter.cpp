@@ -1,0 +1,38 @@
+//===- discrete_task_emitter.cpp - gripper and fixture: open/close, lock --===//
+//
+// templates/control_discrete.cpp.tpl: a kPosition command (1 open / unlock, 0
+// close / lock) every period; the call ends kDiscreteSettleSeconds after its
+// start. Text: control_discrete_parts.cpp.tpl.
+//
+//===----------------------------------------------------------------------===//
+#include "task_emitter.hpp"
+
+namespace rtgen {
+namespace {
+
+class DiscreteTaskEmitter final : public TaskEmitter {
+ public:
+  const char* cpp_template() const override { return "control_discrete.cpp.tpl"; }
+
+  void emit(const TaskSpec& task, const ControlContext& context, TaskEmission& out) const override {
+    const TaskFunctionSpec& tf = task.control->task_function;
+    const bool one = tf.action == "open" || tf.action == "unlock";
+    out.values["ACTION"] = tf.action;
+    out.summary += ", " + tf.action + "; ends kDiscreteSettleSeconds after its start.";
+    out.members += period_member(*task.control);
+    out.members += render_section("control_discrete_parts.cpp.tpl", "members",
+                                  {{"SETPOINT", one ? "1.0" : "0.0"},
+                                   {"ACTION", tf.action},
+                                   {"TF_LOCATION", context.location(tf.range)}}) +
+                   "\n";
+  }
+};
+
+}  // namespace
+
+const TaskEmitter& discrete_task_emitter() {
+  static const DiscreteTaskEmitter emitter;
+  return emitter;
+}
+
+}  // namespace rtgen

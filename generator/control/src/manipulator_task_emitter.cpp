@@ -1,0 +1,119 @@
+//===- manipulator_task_emitter.cpp - What the arm kinds share ------------===//
+//
+// Gains (CONT.NEW / CONT.GRA), the model parts' settings, kPeriod, kDuration,
+// kTargetTolerance, the termination without post-conditions and the goal pose;
+// then the kind's own part (emit_law); then left_home_ and the force sensor.
+//
+//===----------------------------------------------------------------------===//
+#include "task_emitter.hpp"
+
+#include "rtgen/control/expr_emitter.hpp"
+
+namespace rtgen {
+namespace {
+
+constexpr const char* kParts = "control_task_parts.cpp.tpl";
+
+std::string mass_name(MassModel m) {
+  return m == MassModel::Full ? "kFull" : (m == MassModel::Diagonal ? "kDiagonal" : "kConstant");
+}
+
+std::string nonlinear_name(NonlinearModel m) {
+  return m == NonlinearModel::Full ? "kFull" : (m == NonlinearModel::Gravity ? "kGravity" : "kNone");
+}
+
+std::vector<double> gains_or_ones(const std::vector<double>& g, std::size_t n) {
+  return g.empty() ? std::vector<double>(n, 1.0) : g;
+}
+
+double monitor_threshold(const TaskSpec& task, MonitorKind kind) {
+  for (const MonitorSpec& m : task.control->monitors) {
+    if (m.kind == kind) return m.threshold;
+  }
+  return -1.0;
+}
+
+std::string gains_members(const ManipulatorLaw& m, std::size_t rows, const ControlContext& context) {
+  const std::string n = std::to_string(rows);
+  const TemplateValues v = {{"LAW_LOCATION", context.location(m.law.range)},
+                            {"ROWS", n},
+                            {"K", double_literal(m.law.k)},
+                            {"MU", double_literal(m.law.mu)},
+                            {"VEC", "rtgen_rt::control::JointVec<" + n + "U>"},
+                            {"G", "{" + literal_list(gains_or_ones(m.law.G, rows)) + "}"},
+                            {"D", "{" + literal_list(gains_or_ones(m.law.D, rows)) + "}"}};
+  return render_section(kParts, m.newton ? "newton_gains" : "gradient_gains", v) + "\n";
+}
+
+// GOAL_P, GOAL_R and POSE_TEXT of a task with a pose (se3_tracking, redundant).
+void pose_values(const TaskFunctionSpec& tf, const ControlContext& context, TemplateValues& v) {
+  std::string pose_text;
+  if (tf.pose) {
+    const Pose& p = *tf.pose;
+    const std::string position = literal_list({p.position[0], p.position[1], p.position[2]});
+    v["GOAL_P"] = "{" + position + "}";
+    v["GOAL_R"] = rotation_initializer(p);
+    pose_text = "position [" + position + "], rotation [" +
+                literal_list({p.rotation[0], p.rotation[1], p.rotation[2], p.rotation[3]}) + "] " +
+                context.location(tf.range);
+  }
+  v["POSE_TEXT"] = pose_text;
+}
+
+}  // namespace
+
+void ManipulatorTaskEmitter::emit(const TaskSpec& task, const ControlContext& context, TaskEmission& out) const {
+  const ControlSpec& c = *task.control;
+  const TaskFunctionSpec& tf = c.task_function;
+  const RobotModel& robot = *context.robot_of(task);
+  const ManipulatorLaw m{robot, arm_namespace(robot), c.law ? *c.law : LawSpec{},
+                         c.trajectory ? *c.trajectory : TrajectorySpec{}, !c.law || c.law->kind == LawKind::Newton};
+  TemplateValues& v = out.values;
+  v["ARM"] = m.arm;
+  v["MASS"] = mass_name(m.law.mass_model);
+  v["NONLINEAR"] = nonlinear_name(m.law.nonlinear_model);
+  v["MODEL_TEXT"] = "mass_model " + v["MASS"] + ", nonlinear_model " + v["NONLINEAR"] + ", every " +
+                    std::to_string(m.law.model_period) + " ticks";
+  out.summary += " (" + robot.name + "), " + motion_text(tf, m.trajectory) + ", " +
+                 (m.newton ? "CONT.NEW" : "CONT.GRA") + "; " +
+                 (task.post.empty() ? ending_text() : std::string("ends by its post-conditions."));
+  out.members += period_member(c);
+  if (has_duration()) {
+    out.members += render_section(kParts, "duration", {{"DURATION", double_literal(m.trajectory.duration)}}) + "\n";
+  }
+  const double tol = monitor_threshold(task, tolerance_monitor());
+  out.members += render_section(kParts, "target_tolerance",
+                                {{"TOLERANCE", tol > 0.0 ? double_literal(tol) : "kDefaultTargetTolerance"}}) +
+                 "\n";
+  out.members += gains_members(m, task_rows(robot), context);
+  v["DONE"] = render_section(kParts, task.post.empty() ? "done_when_reached" : "done_by_post");
+  pose_values(tf, context, v);
+  emit_law(task, m, context, out);
+  out.members += render_section(kParts, "left_home_member") + "\n";
+  if (!c.force_sensor.empty()) {
+    out.members += render_section(kParts, "force_sensor_members",
+                                  {{"SENSOR_ID", unsigned_literal(context.sensor_index(c.force_sensor))},
+                                   {"SENSOR", c.force_sensor},
+                                   {"SENSOR_LOCATION", context.location(c.force_sensor_range)}}) +
+                   "\n";
+  }
+}
+
+std::size_t ManipulatorTaskEmitter::task_rows(const RobotModel& robot) const {
+  static_cast<void>(robot);
+  return 6;
+}
+
+std::string ManipulatorTaskEmitter::motion_text(const TaskFunctionSpec& tf, const TrajectorySpec& trajectory) const {
+  static_cast<void>(tf);
+  if (trajectory.kind == TrajectoryKind::Quintic) return "quintic " + double_literal(trajectory.duration) + " s";
+  return "reference model";
+}
+
+std::string ManipulatorTaskEmitter::ending_text() const { return "reports its termination when its target is reached."; }
+
+MonitorKind ManipulatorTaskEmitter::tolerance_monitor() const { return MonitorKind::TargetReached; }
+
+bool ManipulatorTaskEmitter::has_duration() const { return true; }
+
+}  // namespace rtgen
