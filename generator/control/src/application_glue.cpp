@@ -21,10 +21,6 @@ namespace {
 
 constexpr const char* kParts = "application_parts.hpp.tpl";
 
-std::string line(const char* section, const TemplateValues& values = {}) {
-  return render_section(kParts, section, values) + "\n";
-}
-
 std::string sensor_id(const std::string& name) { return "kSensor" + cpp_identifier(name); }
 
 std::string without_final_newline(std::string s) {
@@ -37,10 +33,11 @@ std::string resource_ids(const ControlContext& context) {
   std::string ids;
   for (std::size_t r = 0; r < context.tasks.resources.size(); ++r) {
     const ResourceSpec& res = context.tasks.resources[r];
-    ids += line("resource_id", {{"NAME", cpp_identifier(res.name)},
-                                {"ID", unsigned_literal(r)},
-                                {"WHERE", context.location(res.range)},
-                                {"KIND", std::string(resource_kind_name(res.kind))}});
+    ids += render_lines(kParts, "resource_id",
+                        {{"NAME", cpp_identifier(res.name)},
+                         {"ID", unsigned_literal(r)},
+                         {"WHERE", context.location(res.range)},
+                         {"KIND", std::string(resource_kind_name(res.kind))}});
   }
   return ids;
 }
@@ -52,8 +49,8 @@ std::string sensor_ids(const ControlContext& context) {
   for (std::size_t s = 0; s < context.sensors.size(); ++s) {
     double threshold = 0.0;
     const bool force = context.force_sensor(context.sensors[s], threshold);
-    ids += line(force ? "force_sensor_id" : "sensor_id",
-                {{"NAME", cpp_identifier(context.sensors[s])}, {"ID", unsigned_literal(s)}});
+    ids += render_lines(kParts, force ? "force_sensor_id" : "sensor_id",
+                        {{"NAME", cpp_identifier(context.sensors[s])}, {"ID", unsigned_literal(s)}});
   }
   return ids.empty() ? "// (none)\n" : ids;
 }
@@ -62,16 +59,18 @@ std::string sensor_ids(const ControlContext& context) {
 // resources by the drive.
 void configure_resources(const ControlContext& context, const std::vector<const RobotModel*>& robots,
                          std::string& configure, std::string& members) {
-  configure += line("resources_comment");
+  configure += render_lines(kParts, "resources_comment");
   for (const ResourceSpec& res : context.tasks.resources) {
     const RobotModel* robot = res.kind == ResourceKind::Manipulator ? context.find_robot(res.robot) : nullptr;
     const std::string config =
-        robot ? render_section(kParts, "arm_config", {{"ARM", arm_namespace(*robot)}, {"ROBOT", cpp_identifier(res.robot)}})
+        robot ? render_section(kParts, "arm_config",
+                               {{"ARM", arm_namespace(*robot)}, {"ROBOT", cpp_identifier(res.robot)}})
               : render_section(kParts, "drive_config");
-    configure += line("configure_resource", {{"NAME", cpp_identifier(res.name)}, {"CONFIG", config}});
+    configure += render_lines(kParts, "configure_resource", {{"NAME", cpp_identifier(res.name)}, {"CONFIG", config}});
   }
   for (const RobotModel* robot : robots) {
-    members += line("hold_member", {{"ARM", arm_namespace(*robot)}, {"ROBOT", cpp_identifier(robot->name)}});
+    members +=
+        render_lines(kParts, "hold_member", {{"ARM", arm_namespace(*robot)}, {"ROBOT", cpp_identifier(robot->name)}});
   }
 }
 
@@ -81,9 +80,10 @@ std::size_t bind_sensors(const ControlContext& context, std::string& configure) 
   for (const ConditionSpec& c : context.tasks.conditions) {
     if (c.kind != ConditionKind::Cheap || c.sensor.empty() || !context.in_automaton.count(c.name)) continue;
     ++bindings;
-    configure += line("bind_sensor", {{"WHERE", context.location(c.range)},
-                                      {"CONDITION", ControlContext::condition_expr(c.name)},
-                                      {"SENSOR", sensor_id(c.sensor)}});
+    configure += render_lines(kParts, "bind_sensor",
+                              {{"WHERE", context.location(c.range)},
+                               {"CONDITION", ControlContext::condition_expr(c.name)},
+                               {"SENSOR", sensor_id(c.sensor)}});
   }
   return bindings;
 }
@@ -97,11 +97,12 @@ std::string job(const std::string& exec, const std::string& part, std::size_t pe
 void control_activity(const TaskSpec& task, const KirExec& x, const std::string& exec, const ControlContext& context,
                       std::string& members, std::vector<std::string>& rows) {
   const ControlSpec& c = *task.control;
-  members += line("control_member", {{"CLASS", control_class_name(task)},
-                                     {"MEMBER", cpp_identifier(x.instance)},
-                                     {"WHERE", context.location(x.origin)},
-                                     {"TASK", task.name},
-                                     {"TASK_LOCATION", context.location(task.range)}});
+  members += render_lines(kParts, "control_member",
+                          {{"CLASS", control_class_name(task)},
+                           {"MEMBER", cpp_identifier(x.instance)},
+                           {"WHERE", context.location(x.origin)},
+                           {"TASK", task.name},
+                           {"TASK_LOCATION", context.location(task.range)}});
   const bool arm = manipulator(c.task_function.kind);
   if (arm) rows.push_back(job(exec, "0U", c.law ? std::max(c.law->model_period, 1u) : 1u));
   rows.push_back(job(exec, arm ? "1U" : "0U", c.period));
@@ -134,13 +135,14 @@ void other_activity(const KirExec& x, const std::string& exec, const ControlCont
   } else if (x.role == ExecRole::Sensor && sensor != "rtgen_rt::kNone" && condition != "rtgen_rt::kNone") {
     section = "sampling_member";
   }
-  members += line(section, {{"MEMBER", cpp_identifier(x.instance)},
-                            {"SENSOR", sensor},
-                            {"CONDITION", condition},
-                            {"THRESHOLD", double_literal(threshold)},
-                            {"WHERE", context.location(x.origin)},
-                            {"WHAT", what},
-                            {"PROCEDURE", x.procedure}});
+  members += render_lines(kParts, section,
+                          {{"MEMBER", cpp_identifier(x.instance)},
+                           {"SENSOR", sensor},
+                           {"CONDITION", condition},
+                           {"THRESHOLD", double_literal(threshold)},
+                           {"WHERE", context.location(x.origin)},
+                           {"WHAT", what},
+                           {"PROCEDURE", x.procedure}});
   rows.push_back(job(exec, "0U", 1));
 }
 
@@ -158,11 +160,13 @@ std::size_t bind_execs(const ControlContext& context, std::string& configure, st
     } else {
       other_activity(x, exec, context, members, rows);
     }
-    configure += line("exec_comment", {{"INSTANCE", x.instance}, {"WHERE", context.location(x.origin)}});
-    configure += line("bind_exec", {{"EXEC", exec},
-                                    {"MEMBER", member},
-                                    {"RESOURCE", task ? "kResource" + cpp_identifier(task->resource) : "rtgen_rt::kNone"}});
-    for (const std::string& row : rows) configure += line("add_job", {{"JOB", row}});
+    configure +=
+        render_lines(kParts, "exec_comment", {{"INSTANCE", x.instance}, {"WHERE", context.location(x.origin)}});
+    configure += render_lines(kParts, "bind_exec",
+                              {{"EXEC", exec},
+                               {"MEMBER", member},
+                               {"RESOURCE", task ? "kResource" + cpp_identifier(task->resource) : "rtgen_rt::kNone"}});
+    for (const std::string& row : rows) configure += render_lines(kParts, "add_job", {{"JOB", row}});
     jobs += rows.size();
   }
   return jobs;
@@ -182,7 +186,8 @@ void computed_conditions(const ControlContext& context, TemplateValues& v) {
         if (m.raises == c.name) raisers += " " + t.name + "." + std::string(monitor_kind_name(m.kind));
       }
     }
-    computed += line("computed", {{"CONDITION", ControlContext::condition_expr(c.name)}, {"RAISERS", raisers}});
+    computed +=
+        render_lines(kParts, "computed", {{"CONDITION", ControlContext::condition_expr(c.name)}, {"RAISERS", raisers}});
     ++count;
   }
   v["COMPUTED"] = computed.empty() ? "    rtgen_rt::kNone," : without_final_newline(computed);
@@ -194,12 +199,7 @@ void computed_conditions(const ControlContext& context, TemplateValues& v) {
 
 std::string application_header(const ControlContext& context, const std::vector<const RobotModel*>& robots,
                                const ApplicationNames& names) {
-  TemplateValues v;
-  v["BANNER"] = names.banner;
-  v["APP"] = names.app;
-  v["NAMESPACE"] = names.name_space;
-  v["GUARD"] = upper_case("RTGEN_GENERATED_" + names.base + "_APPLICATION_HPP_");
-  v["AUTOMATON_HEADER"] = names.base + "_automaton.hpp";
+  TemplateValues v = file_values(names, "APPLICATION");
   v["CONTROL_HEADER"] = names.base + "_control.hpp";
   v["RESOURCE_IDS"] = resource_ids(context);
   v["RESOURCE_COUNT"] = unsigned_literal(std::max<std::size_t>(context.tasks.resources.size(), 1));

@@ -16,13 +16,6 @@
 
 namespace rtgen {
 
-struct ApplicationNames {
-  std::string app;        ///< application name
-  std::string base;       ///< its C++ file-name base
-  std::string name_space; ///< rtgen_app_<app>
-  std::string banner;
-};
-
 /// The text of <app>_application.hpp; `robots`: the arms' models, in resource order.
 std::string application_header(const ControlContext& context, const std::vector<const RobotModel*>& robots,
                                const ApplicationNames& names);

@@ -14,7 +14,7 @@ namespace {
 constexpr const char* kParts = "control_contour_parts.cpp.tpl";
 
 std::string constant(const std::string& name, double value, const std::string& what) {
-  return render_section(kParts, "constant", {{"NAME", name}, {"VALUE", double_literal(value)}, {"WHAT", what}}) + "\n";
+  return render_lines(kParts, "constant", {{"NAME", name}, {"VALUE", double_literal(value)}, {"WHAT", what}});
 }
 
 class ContourTaskEmitter final : public ManipulatorTaskEmitter {
@@ -38,7 +38,7 @@ class ContourTaskEmitter final : public ManipulatorTaskEmitter {
     TemplateValues& v = out.values;
     const std::string tf_location = context.location(tf.range);
     std::string& members = out.members;
-    members += render_section(kParts, "location", {{"TF_LOCATION", tf_location}}) + "\n";
+    members += render_lines(kParts, "location", {{"TF_LOCATION", tf_location}});
     members += constant("kForce", tf.force, "f_d: desired normal force (N)");
     members += constant("kVelocity", tf.velocity, "v_d: contouring speed (m/s)");
     members += constant("kForceCompliance", tf.normal_gain / tf.stiffness,
@@ -51,12 +51,12 @@ class ContourTaskEmitter final : public ManipulatorTaskEmitter {
     members += constant("kMinForce", tf.min_force, "min_force: no contact below (N)");
     members += constant("kMinSpeed", 1.0e-3, "f_T = 0 below this tool speed (m/s, eq. 18)");
     members += constant("kNormalGate", tf.normal_gate, "normal_gate: N_c held while |<v, f>| > gate |v| |f|");
-    members += render_section(kParts, "config_member") + "\n";
+    members += render_lines(kParts, "config_member");
     v["DIRECTION"] = "{" + literal_list({tf.direction[0], tf.direction[1], tf.direction[2]}) + "}";
     v["TF_LOCATION"] = tf_location;
     v["LAW_LOCATION"] = context.location(task.control->law ? task.control->law->range : task.control->range);
     held_attitude(task, context, out);
-    members += render_section(kParts, "law_members", {{"ARM", m.arm}}) + "\n";
+    members += render_lines(kParts, "law_members", {{"ARM", m.arm}});
   }
 
  private:
@@ -72,24 +72,20 @@ class ContourTaskEmitter final : public ManipulatorTaskEmitter {
     }
     Pose held;
     for (int i = 0; i < 4; ++i) held.rotation[i] = tf.orientation[i];
-    out.members += render_section(kParts, "held_member") + "\n";
+    out.members += render_lines(kParts, "held_member");
     v["HELD_ORIENTATION"] = "held_orientation()";
     v["HELD_TEXT"] = "orientation: the spec's (" + context.location(tf.range) + ")";
-    v["HELD_DEFINITION"] = "\n" +
-                           render_section(kParts, "held_definition",
-                                          {{"CLASS", control_class_name(task)},
-                                           {"AXIS_ANGLE", literal_list(std::vector<double>(tf.orientation, tf.orientation + 4))},
-                                           {"TF_LOCATION", context.location(tf.range)},
-                                           {"ROTATION", rotation_initializer(held)}}) +
-                           "\n";
+    v["HELD_DEFINITION"] =
+        "\n" + render_lines(kParts, "held_definition",
+                            {{"CLASS", control_class_name(task)},
+                             {"AXIS_ANGLE", literal_list(std::vector<double>(tf.orientation, tf.orientation + 4))},
+                             {"TF_LOCATION", context.location(tf.range)},
+                             {"ROTATION", rotation_initializer(held)}});
   }
 };
 
 }  // namespace
 
-const TaskEmitter& contour_task_emitter() {
-  static const ContourTaskEmitter emitter;
-  return emitter;
-}
+const TaskEmitter& contour_task_emitter() { return emitter_instance<ContourTaskEmitter>(); }
 
 }  // namespace rtgen

@@ -59,7 +59,8 @@ class ControlChecks {
     if ((kind == TaskFunctionKind::Se3Tracking || kind == TaskFunctionKind::Redundant) && !c.task_function.pose) {
       unsupported(where, "task '" + task.name + "': " + std::string(task_function_kind_name(kind)) + " needs a pose");
     }
-    if (kind != TaskFunctionKind::JointTracking && c.trajectory && c.trajectory->kind == TrajectoryKind::ReferenceModel) {
+    if (kind != TaskFunctionKind::JointTracking && c.trajectory &&
+        c.trajectory->kind == TrajectoryKind::ReferenceModel) {
       unsupported(c.trajectory->range, "trajectory 'reference_model' is supported for joint_tracking only yet");
     }
     for (const MonitorSpec& m : c.monitors) {
@@ -76,8 +77,9 @@ class ControlChecks {
     }
     for (const MonitorSpec& m : c.monitors) {
       if (m.kind == MonitorKind::TargetReached) {
-        unsupported(m.range, "monitor 'target_reached' does not apply to a contour_following task (no target; "
-                             "use back_to_initial)");
+        unsupported(m.range,
+                    "monitor 'target_reached' does not apply to a contour_following task (no target; "
+                    "use back_to_initial)");
       }
     }
   }

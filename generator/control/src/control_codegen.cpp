@@ -53,8 +53,8 @@ TemplateValues robot_values(const RobotModel& robot, const SourceManager& source
   v["DET_DECLARATION"] = "";
   v["DET_DEFINITION"] = "";
   if (robot.dof() == 6) {
-    v["DET_DECLARATION"] = render_section("control_robot_parts.cpp.tpl", "det_declaration") + "\n";
-    v["DET_DEFINITION"] = "\n" + render_section("control_robot_parts.cpp.tpl", "det_definition", v) + "\n";
+    v["DET_DECLARATION"] = render_lines("control_robot_parts.cpp.tpl", "det_declaration", v);
+    v["DET_DEFINITION"] = "\n" + render_lines("control_robot_parts.cpp.tpl", "det_definition", v);
   }
   return v;
 }
@@ -75,6 +75,7 @@ TemplateValues task_values(const TaskSpec& task, const TaskEmitter& emitter, con
   e.values["KIND"] = std::string(task_function_kind_name(task.control->task_function.kind));
   e.values["MONITOR_RESET"] = monitor_reset_code(task, context);
   e.values["MONITORS"] = monitor_step_code(task, context);
+  e.members = period_member(*task.control);
   e.summary = std::string(task_function_kind_name(task.control->task_function.kind)) + " on " + task.resource;
   emitter.emit(task, context, e);
   e.values["SUMMARY"] = e.summary;
@@ -113,12 +114,7 @@ std::optional<std::vector<GeneratedFile>> control_to_cpp(const TaskModel& tasks,
   }
   const ApplicationNames names{options.app, cpp_identifier(options.app), "rtgen_app_" + cpp_identifier(options.app),
                                generated_banner(options.provenance)};
-  TemplateValues v;
-  v["BANNER"] = names.banner;
-  v["APP"] = options.app;
-  v["NAMESPACE"] = names.name_space;
-  v["GUARD"] = upper_case("RTGEN_GENERATED_" + names.base + "_CONTROL_HPP_");
-  v["AUTOMATON_HEADER"] = names.base + "_automaton.hpp";
+  TemplateValues v = file_values(names, "CONTROL");
   v["MODEL_INCLUDES"] = model_includes;
   v["ROBOTS"] = robots_hpp;
   v["CLASSES"] = classes_hpp;

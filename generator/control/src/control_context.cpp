@@ -69,6 +69,14 @@ std::string ControlContext::condition_expr(const std::string& name) {
   return "rtgen_rt::index_of(Condition::" + cpp_identifier(name) + ")";
 }
 
+TemplateValues file_values(const ApplicationNames& names, const std::string& part) {
+  return {{"BANNER", names.banner},
+          {"APP", names.app},
+          {"NAMESPACE", names.name_space},
+          {"GUARD", upper_case("RTGEN_GENERATED_" + names.base + "_" + part + "_HPP_")},
+          {"AUTOMATON_HEADER", names.base + "_automaton.hpp"}};
+}
+
 bool manipulator(TaskFunctionKind k) {
   return k == TaskFunctionKind::JointTracking || k == TaskFunctionKind::Se3Tracking ||
          k == TaskFunctionKind::Redundant || k == TaskFunctionKind::ContourFollowing;
@@ -125,6 +133,10 @@ std::string render_section(const char* file, const char* section, const Template
   }
   if (end < begin) end = begin;
   return render_template(text.substr(begin, end - begin), values);
+}
+
+std::string render_lines(const char* file, const char* section, const TemplateValues& values) {
+  return render_section(file, section, values) + "\n";
 }
 
 }  // namespace rtgen

@@ -48,6 +48,18 @@ struct ControlContext {
   static std::string condition_expr(const std::string& name);
 };
 
+/// The names of the application's generated files.
+struct ApplicationNames {
+  std::string app;         ///< application name
+  std::string base;        ///< its C++ file-name base
+  std::string name_space;  ///< rtgen_app_<app>
+  std::string banner;
+};
+
+/// BANNER, APP, NAMESPACE, GUARD (of <base>_<part>.hpp) and AUTOMATON_HEADER:
+/// the placeholders every file of the application starts with.
+TemplateValues file_values(const ApplicationNames& names, const std::string& part);
+
 /// The task kinds that drive an arm in torque.
 bool manipulator(TaskFunctionKind kind);
 /// The adapter namespace of a robot in <app>_control (`<robot>_control`).
@@ -68,6 +80,8 @@ std::string rotation_initializer(const Pose& pose);
 /// fragment is the lines up to the next such line, without its final newline.
 /// Aborts when there is no such section (a generator bug, like get_template).
 std::string render_section(const char* file, const char* section, const TemplateValues& values = {});
+/// render_section and a newline: the fragment as lines of a larger text.
+std::string render_lines(const char* file, const char* section, const TemplateValues& values = {});
 
 }  // namespace rtgen
 

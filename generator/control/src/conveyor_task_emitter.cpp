@@ -17,18 +17,13 @@ class ConveyorTaskEmitter final : public TaskEmitter {
   void emit(const TaskSpec& task, const ControlContext& context, TaskEmission& out) const override {
     const TaskFunctionSpec& tf = task.control->task_function;
     out.summary += ", velocity " + double_literal(tf.speed) + " m/s; ends by its post-conditions.";
-    out.members += period_member(*task.control);
-    out.members += render_section("control_conveyor_parts.cpp.tpl", "members",
-                                  {{"SPEED", double_literal(tf.speed)}, {"TF_LOCATION", context.location(tf.range)}}) +
-                   "\n";
+    out.members += render_lines("control_conveyor_parts.cpp.tpl", "members",
+                                {{"SPEED", double_literal(tf.speed)}, {"TF_LOCATION", context.location(tf.range)}});
   }
 };
 
 }  // namespace
 
-const TaskEmitter& conveyor_task_emitter() {
-  static const ConveyorTaskEmitter emitter;
-  return emitter;
-}
+const TaskEmitter& conveyor_task_emitter() { return emitter_instance<ConveyorTaskEmitter>(); }
 
 }  // namespace rtgen

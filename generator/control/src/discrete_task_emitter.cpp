@@ -19,20 +19,14 @@ class DiscreteTaskEmitter final : public TaskEmitter {
     const bool one = tf.action == "open" || tf.action == "unlock";
     out.values["ACTION"] = tf.action;
     out.summary += ", " + tf.action + "; ends kDiscreteSettleSeconds after its start.";
-    out.members += period_member(*task.control);
-    out.members += render_section("control_discrete_parts.cpp.tpl", "members",
-                                  {{"SETPOINT", one ? "1.0" : "0.0"},
-                                   {"ACTION", tf.action},
-                                   {"TF_LOCATION", context.location(tf.range)}}) +
-                   "\n";
+    out.members += render_lines(
+        "control_discrete_parts.cpp.tpl", "members",
+        {{"SETPOINT", one ? "1.0" : "0.0"}, {"ACTION", tf.action}, {"TF_LOCATION", context.location(tf.range)}});
   }
 };
 
 }  // namespace
 
-const TaskEmitter& discrete_task_emitter() {
-  static const DiscreteTaskEmitter emitter;
-  return emitter;
-}
+const TaskEmitter& discrete_task_emitter() { return emitter_instance<DiscreteTaskEmitter>(); }
 
 }  // namespace rtgen

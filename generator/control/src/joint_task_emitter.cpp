@@ -38,12 +38,11 @@ class JointTaskEmitter final : public ManipulatorTaskEmitter {
       v["TRAJECTORY_SAMPLE"] = render_section(kParts, "reference_model_sample");
     }
     const bool quintic = m.trajectory.kind == TrajectoryKind::Quintic;
-    out.members += render_section(kParts, "members",
-                                  {{"ARM", m.arm},
-                                   {"TF_LOCATION", context.location(tf.range)},
-                                   {"TRAJECTORY_MEMBER",
-                                    render_section(kParts, quintic ? "quintic_member" : "reference_model_member", arm)}}) +
-                   "\n";
+    out.members += render_lines(
+        kParts, "members",
+        {{"ARM", m.arm},
+         {"TF_LOCATION", context.location(tf.range)},
+         {"TRAJECTORY_MEMBER", render_section(kParts, quintic ? "quintic_member" : "reference_model_member", arm)}});
     v["LAW_STEP"] = m.newton ? render_section("control_task_parts.cpp.tpl", "newton_step", {{"REFERENCE", "reference"}})
                              : render_section("control_task_parts.cpp.tpl", "gradient_step", arm);
   }
@@ -51,9 +50,6 @@ class JointTaskEmitter final : public ManipulatorTaskEmitter {
 
 }  // namespace
 
-const TaskEmitter& joint_task_emitter() {
-  static const JointTaskEmitter emitter;
-  return emitter;
-}
+const TaskEmitter& joint_task_emitter() { return emitter_instance<JointTaskEmitter>(); }
 
 }  // namespace rtgen

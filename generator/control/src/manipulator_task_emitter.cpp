@@ -5,9 +5,8 @@
 // then the kind's own part (emit_law); then left_home_ and the force sensor.
 //
 //===----------------------------------------------------------------------===//
-#include "task_emitter.hpp"
-
 #include "rtgen/control/expr_emitter.hpp"
+#include "task_emitter.hpp"
 
 namespace rtgen {
 namespace {
@@ -42,7 +41,7 @@ std::string gains_members(const ManipulatorLaw& m, std::size_t rows, const Contr
                             {"VEC", "rtgen_rt::control::JointVec<" + n + "U>"},
                             {"G", "{" + literal_list(gains_or_ones(m.law.G, rows)) + "}"},
                             {"D", "{" + literal_list(gains_or_ones(m.law.D, rows)) + "}"}};
-  return render_section(kParts, m.newton ? "newton_gains" : "gradient_gains", v) + "\n";
+  return render_lines(kParts, m.newton ? "newton_gains" : "gradient_gains", v);
 }
 
 // GOAL_P, GOAL_R and POSE_TEXT of a task with a pose (se3_tracking, redundant).
@@ -77,25 +76,22 @@ void ManipulatorTaskEmitter::emit(const TaskSpec& task, const ControlContext& co
   out.summary += " (" + robot.name + "), " + motion_text(tf, m.trajectory) + ", " +
                  (m.newton ? "CONT.NEW" : "CONT.GRA") + "; " +
                  (task.post.empty() ? ending_text() : std::string("ends by its post-conditions."));
-  out.members += period_member(c);
   if (has_duration()) {
-    out.members += render_section(kParts, "duration", {{"DURATION", double_literal(m.trajectory.duration)}}) + "\n";
+    out.members += render_lines(kParts, "duration", {{"DURATION", double_literal(m.trajectory.duration)}});
   }
   const double tol = monitor_threshold(task, tolerance_monitor());
-  out.members += render_section(kParts, "target_tolerance",
-                                {{"TOLERANCE", tol > 0.0 ? double_literal(tol) : "kDefaultTargetTolerance"}}) +
-                 "\n";
+  out.members += render_lines(kParts, "target_tolerance",
+                              {{"TOLERANCE", tol > 0.0 ? double_literal(tol) : "kDefaultTargetTolerance"}});
   out.members += gains_members(m, task_rows(robot), context);
   v["DONE"] = render_section(kParts, task.post.empty() ? "done_when_reached" : "done_by_post");
   pose_values(tf, context, v);
   emit_law(task, m, context, out);
-  out.members += render_section(kParts, "left_home_member") + "\n";
+  out.members += render_lines(kParts, "left_home_member", {{"ARM", m.arm}});
   if (!c.force_sensor.empty()) {
-    out.members += render_section(kParts, "force_sensor_members",
-                                  {{"SENSOR_ID", unsigned_literal(context.sensor_index(c.force_sensor))},
-                                   {"SENSOR", c.force_sensor},
-                                   {"SENSOR_LOCATION", context.location(c.force_sensor_range)}}) +
-                   "\n";
+    out.members += render_lines(kParts, "force_sensor_members",
+                                {{"SENSOR_ID", unsigned_literal(context.sensor_index(c.force_sensor))},
+                                 {"SENSOR", c.force_sensor},
+                                 {"SENSOR_LOCATION", context.location(c.force_sensor_range)}});
   }
 }
 
@@ -110,7 +106,9 @@ std::string ManipulatorTaskEmitter::motion_text(const TaskFunctionSpec& tf, cons
   return "reference model";
 }
 
-std::string ManipulatorTaskEmitter::ending_text() const { return "reports its termination when its target is reached."; }
+std::string ManipulatorTaskEmitter::ending_text() const {
+  return "reports its termination when its target is reached.";
+}
 
 MonitorKind ManipulatorTaskEmitter::tolerance_monitor() const { return MonitorKind::TargetReached; }
 

@@ -24,7 +24,7 @@ class RedundantTaskEmitter final : public ManipulatorTaskEmitter {
     const TaskFunctionSpec& tf = task.control->task_function;
     TemplateValues& v = out.values;
     const TemplateValues arm = {{"ARM", m.arm}};
-    out.members += render_section(kParts, "members", {{"ARM", m.arm}, {"ALPHA", double_literal(tf.alpha)}}) + "\n";
+    out.members += render_lines(kParts, "members", {{"ARM", m.arm}, {"ALPHA", double_literal(tf.alpha)}});
     v["GRADIENT"] = render_section(kParts, tf.joint_limit_cost ? "joint_limit_gradient" : "no_gradient", arm);
     v["LAW_STEP"] = m.newton ? render_section("control_task_parts.cpp.tpl", "newton_step", {{"REFERENCE", "desired"}})
                              : render_section("control_task_parts.cpp.tpl", "gradient_step", arm);
@@ -33,9 +33,6 @@ class RedundantTaskEmitter final : public ManipulatorTaskEmitter {
 
 }  // namespace
 
-const TaskEmitter& redundant_task_emitter() {
-  static const RedundantTaskEmitter emitter;
-  return emitter;
-}
+const TaskEmitter& redundant_task_emitter() { return emitter_instance<RedundantTaskEmitter>(); }
 
 }  // namespace rtgen

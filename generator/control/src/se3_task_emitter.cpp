@@ -26,16 +26,13 @@ class Se3TaskEmitter final : public ManipulatorTaskEmitter {
     v["LAW_INIT"] = m.newton ? render_section(kParts, "newton_init") + "\n      " : "";
     v["LAW_START"] = render_section(kParts, m.newton ? "newton_start" : "gradient_start", arm);
     v["LAW_STEP"] = render_section(kParts, m.newton ? "newton_step" : "gradient_step", arm);
-    const std::string law_member = m.newton ? render_section(kParts, "newton_member", arm) + "\n" : "";
-    out.members += render_section(kParts, "members", {{"ARM", m.arm}, {"LAW_MEMBER", law_member}}) + "\n";
+    const std::string law_member = m.newton ? render_lines(kParts, "newton_member", arm) : "";
+    out.members += render_lines(kParts, "members", {{"ARM", m.arm}, {"LAW_MEMBER", law_member}});
   }
 };
 
 }  // namespace
 
-const TaskEmitter& se3_task_emitter() {
-  static const Se3TaskEmitter emitter;
-  return emitter;
-}
+const TaskEmitter& se3_task_emitter() { return emitter_instance<Se3TaskEmitter>(); }
 
 }  // namespace rtgen

@@ -44,7 +44,14 @@ const TaskEmitter& contour_task_emitter();
 const TaskEmitter& conveyor_task_emitter();
 const TaskEmitter& discrete_task_emitter();
 
-/// `kPeriod` of every control class.
+/// The one instance of an emitter class (what the kinds' accessors return).
+template <class Emitter>
+const TaskEmitter& emitter_instance() {
+  static const Emitter emitter;
+  return emitter;
+}
+
+/// `kPeriod`, the first member of every control class.
 std::string period_member(const ControlSpec& control);
 
 /// The law of a manipulator task, as its kind's emitter sees it.
@@ -53,7 +60,7 @@ struct ManipulatorLaw {
   std::string arm;  ///< the robot's adapter namespace
   LawSpec law;
   TrajectorySpec trajectory;
-  bool newton;      ///< CONT.NEW (else CONT.GRA)
+  bool newton;  ///< CONT.NEW (else CONT.GRA)
 };
 
 /// joint_tracking, se3_tracking, redundant, contour_following: an arm in torque.

@@ -31,9 +31,8 @@ std::string force_norm_code(const TaskSpec& task, const ControlContext& context)
     needed = needed || (m.kind == MonitorKind::ForceThreshold && context.in_automaton.count(m.raises));
   }
   if (!needed || c.force_sensor.empty() || c.task_function.kind == TaskFunctionKind::ContourFollowing) return "";
-  return render_section(kParts, "force_norm",
-                        {{"SENSOR", c.force_sensor}, {"SENSOR_LOCATION", context.location(c.force_sensor_range)}}) +
-         "\n";
+  return render_lines(kParts, "force_norm",
+                      {{"SENSOR", c.force_sensor}, {"SENSOR_LOCATION", context.location(c.force_sensor_range)}});
 }
 
 // The published level of monitor `m`, as a C++ expression over the step's norms.
@@ -41,16 +40,21 @@ std::string monitor_expr(const TaskSpec& task, const MonitorSpec& m, const Contr
                          std::string& comment) {
   const std::string th = double_literal(m.threshold);
   switch (m.kind) {
-    case MonitorKind::TargetReached: return "(goal_norm < " + th + ") && (speed_norm < " + th + ")";
-    case MonitorKind::Watchdog: return "t > " + th;
-    case MonitorKind::TrackingError: return "tracking_norm > " + th;
-    case MonitorKind::JointLimits: return arm_namespace(*context.robot_of(task)) + "::limit_distance(q) < " + th;
+    case MonitorKind::TargetReached:
+      return "(goal_norm < " + th + ") && (speed_norm < " + th + ")";
+    case MonitorKind::Watchdog:
+      return "t > " + th;
+    case MonitorKind::TrackingError:
+      return "tracking_norm > " + th;
+    case MonitorKind::JointLimits:
+      return arm_namespace(*context.robot_of(task)) + "::limit_distance(q) < " + th;
     case MonitorKind::Singularity:
       return "std::fabs(" + arm_namespace(*context.robot_of(task)) + "::jacobian_determinant(q)) < " + th;
-    case MonitorKind::BackToInitial: return "left_home_ && (home_norm < " + th + ")";
+    case MonitorKind::BackToInitial:
+      return "left_home_ && (home_norm < " + th + ")";
     case MonitorKind::ForceThreshold:
       if (!task.control->force_sensor.empty()) return "force_norm > " + th;
-      comment = render_section(kParts, "no_force_sensor") + "\n";
+      comment = render_lines(kParts, "no_force_sensor");
       return "false";
   }
   return "false";
@@ -62,18 +66,16 @@ std::string left_home_code(const TaskSpec& task) {
   if (task.control->task_function.kind == TaskFunctionKind::ContourFollowing) return "";
   for (const MonitorSpec& m : task.control->monitors) {
     if (m.kind == MonitorKind::BackToInitial) {
-      return render_section(kParts, "left_home", {{"RADIUS", double_literal(m.threshold)}}) + "\n";
+      return render_lines(kParts, "left_home", {{"RADIUS", double_literal(m.threshold)}});
     }
   }
   return "";
 }
 
 std::string unread_code(const MonitorSpec& m, const ControlContext& context) {
-  return render_section(kParts, "unread",
-                        {{"WHERE", context.location(m.range)},
-                         {"KIND", std::string(monitor_kind_name(m.kind))},
-                         {"RAISES", m.raises}}) +
-         "\n";
+  return render_lines(
+      kParts, "unread",
+      {{"WHERE", context.location(m.range)}, {"KIND", std::string(monitor_kind_name(m.kind))}, {"RAISES", m.raises}});
 }
 
 }  // namespace
@@ -85,10 +87,9 @@ std::string monitor_reset_code(const TaskSpec& task, const ControlContext& conte
       out += unread_code(m, context);
       continue;
     }
-    out += render_section(kParts, "reset",
-                          {{"CONDITION", ControlContext::condition_expr(m.raises)},
-                           {"WHERE", context.location(m.range)}}) +
-           "\n";
+    out +=
+        render_lines(kParts, "reset",
+                     {{"CONDITION", ControlContext::condition_expr(m.raises)}, {"WHERE", context.location(m.range)}});
   }
   return out;
 }
@@ -105,14 +106,13 @@ std::string monitor_step_code(const TaskSpec& task, const ControlContext& contex
     std::string comment;
     const std::string expr = monitor_expr(task, m, context, comment);
     out += comment;
-    out += render_section(kParts, "publish",
-                          {{"WHERE", context.location(m.range)},
-                           {"KIND", std::string(monitor_kind_name(m.kind))},
-                           {"RAISES", m.raises},
-                           {"PROCESSING", processing_text(task, m.raises)},
-                           {"CONDITION", ControlContext::condition_expr(m.raises)},
-                           {"EXPR", expr}}) +
-           "\n";
+    out += render_lines(kParts, "publish",
+                        {{"WHERE", context.location(m.range)},
+                         {"KIND", std::string(monitor_kind_name(m.kind))},
+                         {"RAISES", m.raises},
+                         {"PROCESSING", processing_text(task, m.raises)},
+                         {"CONDITION", ControlContext::condition_expr(m.raises)},
+                         {"EXPR", expr}});
   }
   if (back_home) out += left_home_code(task);
   if (manipulator(task.control->task_function.kind)) return out + render_section(kParts, "unused_norms");
