@@ -19,6 +19,7 @@
 #include "rtgen/backend/netlist_to_cpp.hpp"
 #include "rtgen/compile/kir_to_netlist.hpp"
 #include "rtgen/compile/plan_to_kir.hpp"
+#include "rtgen/emit/cpp_identifier.hpp"
 #include "rtgen/ir/trace_io.hpp"
 #include "test_support.hpp"
 
