@@ -2,6 +2,7 @@
 #include "{{HEADER}}"
 
 #include <cmath>
+#include <cstring>
 
 namespace {{NAMESPACE}} {
 

@@ -25,7 +25,7 @@ void {{CLASS}}::start(rtgen_rt::ActivityContext& context) {
   const {{ARM}}::Vec q = {{ARM}}::positions(context.joints());
   const {{ARM}}::Vec q_dot = {{ARM}}::velocities(context.joints());
   {{ARM}}::Jac jac{};
-  {{ARM}}::tool_frame(q, start_pose_, jac);
+  {{ARM}}::tool_frame(model_.at(q), start_pose_, jac);
   force_ = rtgen_rt::control::Vec3{};
   static_cast<void>(read_force(context, kForceSensor, force_));
   const rtgen_rt::control::Rotation held = {{HELD_ORIENTATION}};  // {{HELD_TEXT}}
@@ -40,7 +40,7 @@ void {{CLASS}}::start(rtgen_rt::ActivityContext& context) {
   const double period_s = static_cast<double>(context.base_period_ns()) * 1.0e-9 * static_cast<double>(kPeriod);
   law_ = rtgen_rt::control::ContourFollowing<{{ARM}}::kDof>(config(period_s));
   law_.start(start_pose_.p, held, normal);  // x_d(0): the initial contact point
-  dynamics_.update(q, q_dot);
+  dynamics_.update(model_.at(q), q_dot);
   left_home_ = false;
 {{MONITOR_RESET}}}
 
@@ -48,14 +48,14 @@ rtgen_rt::StepResult {{CLASS}}::step(std::uint16_t part, rtgen_rt::ActivityConte
   const {{ARM}}::Vec q = {{ARM}}::positions(context.joints());
   const {{ARM}}::Vec q_dot = {{ARM}}::velocities(context.joints());
   if (part == 0U) {  // model part: M^, N^ ({{MODEL_TEXT}})
-    dynamics_.update(q, q_dot);
+    dynamics_.update(model_.at(q), q_dot);
     return rtgen_rt::StepResult::kRunning;
   }
   const double t = context.seconds_since_start();
   static_cast<void>(read_force(context, kForceSensor, force_));  // held when the read fails
   rtgen_rt::control::Pose pose{};
   {{ARM}}::Jac jac{};
-  {{ARM}}::tool_frame(q, pose, jac);
+  {{ARM}}::tool_frame(model_.at(q), pose, jac);
   {{ARM}}::Vec tau{};
   // Eqs. 17-25, e (16), CONT.NEW (31).
   static_cast<void>(law_.step(dynamics_, q, q_dot, pose, jac, force_, tau));

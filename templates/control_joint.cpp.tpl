@@ -9,7 +9,7 @@ void {{CLASS}}::start(rtgen_rt::ActivityContext& context) {
   const {{ARM}}::Vec q_dot = {{ARM}}::velocities(context.joints());
   start_q_ = q;
 {{TRAJECTORY_START}}
-  dynamics_.update(q, q_dot);
+  dynamics_.update(model_.at(q), q_dot);
   left_home_ = false;
 {{MONITOR_RESET}}}
 
@@ -17,7 +17,7 @@ rtgen_rt::StepResult {{CLASS}}::step(std::uint16_t part, rtgen_rt::ActivityConte
   const {{ARM}}::Vec q = {{ARM}}::positions(context.joints());
   const {{ARM}}::Vec q_dot = {{ARM}}::velocities(context.joints());
   if (part == 0U) {  // model part: M^, N^ ({{MODEL_TEXT}})
-    dynamics_.update(q, q_dot);
+    dynamics_.update(model_.at(q), q_dot);
     return rtgen_rt::StepResult::kRunning;
   }
   const double t = context.seconds_since_start();

@@ -9,12 +9,12 @@ void {{CLASS}}::start(rtgen_rt::ActivityContext& context) {
   const {{ARM}}::Vec q_dot = {{ARM}}::velocities(context.joints());
   rtgen_rt::control::Pose pose{};
   {{ARM}}::Jac jac{};
-  {{ARM}}::tool_frame(q, pose, jac);
+  {{ARM}}::tool_frame(model_.at(q), pose, jac);
   start_position_ = pose.p;
   const rtgen_rt::control::Pose from{pose.p, rtgen_rt::control::Rotation::identity()};
   const rtgen_rt::control::Pose to{goal_position(), rtgen_rt::control::Rotation::identity()};
   trajectory_.configure(from, to, kDuration);
-  dynamics_.update(q, q_dot);
+  dynamics_.update(model_.at(q), q_dot);
   left_home_ = false;
 {{MONITOR_RESET}}}
 
@@ -22,7 +22,7 @@ rtgen_rt::StepResult {{CLASS}}::step(std::uint16_t part, rtgen_rt::ActivityConte
   const {{ARM}}::Vec q = {{ARM}}::positions(context.joints());
   const {{ARM}}::Vec q_dot = {{ARM}}::velocities(context.joints());
   if (part == 0U) {  // model part: M^, N^ ({{MODEL_TEXT}})
-    dynamics_.update(q, q_dot);
+    dynamics_.update(model_.at(q), q_dot);
     return rtgen_rt::StepResult::kRunning;
   }
   const double t = context.seconds_since_start();
@@ -30,7 +30,7 @@ rtgen_rt::StepResult {{CLASS}}::step(std::uint16_t part, rtgen_rt::ActivityConte
   trajectory_.sample(t, reference);
   rtgen_rt::control::Pose pose{};
   {{ARM}}::Jac jac{};
-  {{ARM}}::tool_frame(q, pose, jac);
+  {{ARM}}::tool_frame(model_.at(q), pose, jac);
   rtgen_rt::control::Mat<3U, {{ARM}}::kDof> w{};
   rtgen_rt::control::Vec3 e1{};
   rtgen_rt::control::Vec3 de1_dt{};

@@ -10,11 +10,27 @@ namespace {
   return out;
 }
 
+void gravity_at(const {{MODEL_NS}}::Configuration& cfg, Vec& g) noexcept {
+  {{MODEL_NS}}::JointVector out{};
+  {{MODEL_NS}}::gravity_torque(cfg, out);
+  for (std::uint32_t i = 0U; i < kDof; ++i) {
+    g.v[i] = out.v[i];
+  }
+}
+
 }  // namespace
 
-void Dynamics::update(const Vec& q, const Vec& q_dot) noexcept {
-  {{MODEL_NS}}::Configuration cfg{};
-  {{MODEL_NS}}::make_configuration(to_model(q), cfg);
+const {{MODEL_NS}}::Configuration& ModelCache::at(const Vec& q) noexcept {
+  // Bit for bit (0.0 and -0.0 differ, a NaN equals itself): the result is always
+  // make_configuration(q)'s.
+  if (!valid_ || (std::memcmp(cfg_.q.v, q.v, sizeof(cfg_.q.v)) != 0)) {
+    {{MODEL_NS}}::make_configuration(to_model(q), cfg_);
+    valid_ = true;
+  }
+  return cfg_;
+}
+
+void Dynamics::update(const {{MODEL_NS}}::Configuration& cfg, const Vec& q_dot) noexcept {
   if (mass_model_ == MassModel::kFull) {
     {{MODEL_NS}}::mass_matrix(cfg, mass_);
   } else if (mass_model_ == MassModel::kDiagonal) {
@@ -48,21 +64,15 @@ void Dynamics::operator()(const Vec& q, const Vec& q_dot, const Vec& qdd, Vec& t
   }
 }
 
-void Gravity::operator()(const Vec& q, Vec& g) const noexcept {
-  {{MODEL_NS}}::Configuration cfg{};
-  {{MODEL_NS}}::make_configuration(to_model(q), cfg);
-  {{MODEL_NS}}::JointVector out{};
-  {{MODEL_NS}}::gravity_torque(cfg, out);
-  for (std::uint32_t i = 0U; i < kDof; ++i) {
-    g.v[i] = out.v[i];
-  }
-}
+void Gravity::operator()(const Vec& q, Vec& g) const noexcept { gravity_at(model.at(q), g); }
 
 void GravityHold::add_bias(rtgen_rt::ResourceId resource, const rtgen_rt::JointState& measured, double* torque,
                            std::uint8_t axis_count) const {
   static_cast<void>(resource);
+  {{MODEL_NS}}::Configuration cfg{};
+  {{MODEL_NS}}::make_configuration(to_model(positions(measured)), cfg);
   Vec g{};
-  Gravity{}(positions(measured), g);
+  gravity_at(cfg, g);
   for (std::uint32_t i = 0U; (i < kDof) && (i < axis_count); ++i) {
     torque[i] += g.v[i];
   }
@@ -84,9 +94,7 @@ Vec velocities(const rtgen_rt::JointState& state) noexcept {
   return out;
 }
 
-void tool_frame(const Vec& q, rtgen_rt::control::Pose& pose, Jac& jac) noexcept {
-  {{MODEL_NS}}::Configuration cfg{};
-  {{MODEL_NS}}::make_configuration(to_model(q), cfg);
+void tool_frame(const {{MODEL_NS}}::Configuration& cfg, rtgen_rt::control::Pose& pose, Jac& jac) noexcept {
   {{MODEL_NS}}::Frame frame{};
   {{MODEL_NS}}::end_effector_pose(cfg, frame);
   {{MODEL_NS}}::Jacobian mj{};
@@ -138,8 +146,8 @@ void write_torque(rtgen_rt::ActivityContext& context, const Vec& tau) noexcept {
   for (std::uint32_t i = 0U; i < kDof; ++i) {
     const double limit = {{MODEL_NS}}::kEffortLimit[i];
     const double value = tau.v[i];
-    // A non-finite torque (a failed model evaluation) is sent as 0.
-    const double finite = (value == value) ? value : 0.0;
+    // A non-finite torque (a failed model evaluation: NaN or +-inf) is sent as 0.
+    const double finite = std::isfinite(value) ? value : 0.0;
     command.value[i] = (finite > limit) ? limit : ((finite < -limit) ? -limit : finite);
   }
   context.write_command(command);

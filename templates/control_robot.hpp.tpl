@@ -10,13 +10,28 @@ using Jac = rtgen_rt::control::Mat<6U, kDof>;
 enum class MassModel : std::uint8_t { kFull, kDiagonal, kConstant };
 enum class NonlinearModel : std::uint8_t { kFull, kGravity, kNone };
 
-/// M^ and N^ of CONT.NEW, refreshed by a law's model part (update), used by its
-/// torque part: tau = M^ qdd + N^.
+/// The sines and cosines of the joint angles at one q, made once per tick and
+/// shared by every model helper of a law: at(q) runs make_configuration only when
+/// q differs, bit for bit, from the q it holds. So the model part and the torque
+/// part of a tick, the tool frame, g(q) and det J read one configuration, and a
+/// helper asked for another q gets that q's. Each law owns one (an arm runs one
+/// law at a time); no heap.
+class ModelCache {
+ public:
+  const {{MODEL_NS}}::Configuration& at(const Vec& q) noexcept;
+
+ private:
+  {{MODEL_NS}}::Configuration cfg_{};
+  bool valid_ = false;
+};
+
+/// M^ and N^ of CONT.NEW, refreshed by a law's model part (update, at the
+/// configuration of the tick's q), used by its torque part: tau = M^ qdd + N^.
 class Dynamics {
  public:
   Dynamics(MassModel mass_model, NonlinearModel nonlinear_model) noexcept
       : mass_model_(mass_model), nonlinear_model_(nonlinear_model) {}
-  void update(const Vec& q, const Vec& q_dot) noexcept;
+  void update(const {{MODEL_NS}}::Configuration& cfg, const Vec& q_dot) noexcept;
   void operator()(const Vec& q, const Vec& q_dot, const Vec& qdd, Vec& tau) const noexcept;
 
  private:
@@ -26,8 +41,9 @@ class Dynamics {
   {{MODEL_NS}}::JointVector nonlinear_{};
 };
 
-/// g^(q), for CONT.GRA.
+/// g^(q), for CONT.GRA, at the configuration of the law's ModelCache.
 struct Gravity {
+  ModelCache& model;
   void operator()(const Vec& q, Vec& g) const noexcept;
 };
 
@@ -41,8 +57,9 @@ class GravityHold final : public rtgen_rt::HoldCompensation {
 /// q (or q') of a measured joint state.
 Vec positions(const rtgen_rt::JointState& state) noexcept;
 Vec velocities(const rtgen_rt::JointState& state) noexcept;
-/// Pose and geometric Jacobian (base frame) of the last link's frame.
-void tool_frame(const Vec& q, rtgen_rt::control::Pose& pose, Jac& jac) noexcept;
+/// Pose and geometric Jacobian (base frame) of the last link's frame at a
+/// configuration (ModelCache::at(q)).
+void tool_frame(const {{MODEL_NS}}::Configuration& cfg, rtgen_rt::control::Pose& pose, Jac& jac) noexcept;
 /// Smallest distance of a joint to one of its limits (negative beyond it).
 double limit_distance(const Vec& q) noexcept;
 {{DET_DECLARATION}}Vec lower_limits() noexcept;

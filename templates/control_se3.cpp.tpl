@@ -8,10 +8,10 @@ void {{CLASS}}::start(rtgen_rt::ActivityContext& context) {
   const {{ARM}}::Vec q = {{ARM}}::positions(context.joints());
   const {{ARM}}::Vec q_dot = {{ARM}}::velocities(context.joints());
   {{ARM}}::Jac jac{};
-  {{ARM}}::tool_frame(q, start_pose_, jac);
+  {{ARM}}::tool_frame(model_.at(q), start_pose_, jac);
   trajectory_.configure(start_pose_, goal_pose(), kDuration);
 {{LAW_START}}
-  dynamics_.update(q, q_dot);
+  dynamics_.update(model_.at(q), q_dot);
   left_home_ = false;
 {{MONITOR_RESET}}}
 
@@ -19,7 +19,7 @@ rtgen_rt::StepResult {{CLASS}}::step(std::uint16_t part, rtgen_rt::ActivityConte
   const {{ARM}}::Vec q = {{ARM}}::positions(context.joints());
   const {{ARM}}::Vec q_dot = {{ARM}}::velocities(context.joints());
   if (part == 0U) {  // model part: M^, N^ ({{MODEL_TEXT}})
-    dynamics_.update(q, q_dot);
+    dynamics_.update(model_.at(q), q_dot);
     return rtgen_rt::StepResult::kRunning;
   }
   const double t = context.seconds_since_start();
@@ -27,7 +27,7 @@ rtgen_rt::StepResult {{CLASS}}::step(std::uint16_t part, rtgen_rt::ActivityConte
   trajectory_.sample(t, reference);
   rtgen_rt::control::Pose pose{};
   {{ARM}}::Jac jac{};
-  {{ARM}}::tool_frame(q, pose, jac);
+  {{ARM}}::tool_frame(model_.at(q), pose, jac);
   rtgen_rt::control::PoseTaskError<{{ARM}}::kDof> error{};
   rtgen_rt::control::se3_tracking_error(pose, jac, q_dot, reference, error);
   {{ARM}}::Vec tau{};

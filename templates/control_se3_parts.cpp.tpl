@@ -20,7 +20,7 @@ law_(rtgen_rt::control::TaskSpaceNewtonConfig{kGains, kTaskSpaceDamping, 0.0,
 //--- newton_step
   static_cast<void>(law_.step(dynamics_, q, q_dot, jac, error, tau));
 //--- gradient_step
-  {{ARM}}::Gravity{}(q, tau);
+  {{ARM}}::Gravity{model_}(q, tau);
   for (std::uint32_t c = 0U; c < {{ARM}}::kDof; ++c) {
     double sum = 0.0;
     for (std::uint32_t i = 0U; i < 6U; ++i) {

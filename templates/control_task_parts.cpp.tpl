@@ -19,6 +19,7 @@
     return rtgen_rt::StepResult::kDone;  // no post-condition
   }
 //--- left_home_member
+  {{ARM}}::ModelCache model_{};  // one make_configuration per tick, shared by the law's helpers
   bool left_home_ = false;
 //--- force_sensor_members
   static constexpr rtgen_rt::SensorId kForceSensor = {{SENSOR_ID}};  // force_sensor {{SENSOR}} {{SENSOR_LOCATION}}
@@ -26,5 +27,5 @@
 //--- newton_step
   rtgen_rt::control::newton_control(dynamics_, q, q_dot, {{REFERENCE}}, error, kGains, tau);
 //--- gradient_step
-  {{ARM}}::Gravity gravity{};
+  {{ARM}}::Gravity gravity{model_};
   rtgen_rt::control::gradient_control(gravity, q, error, kGains, tau);

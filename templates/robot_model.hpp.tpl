@@ -19,7 +19,7 @@
 // Every function takes the Configuration made once per step by make_configuration()
 // (the sines and cosines of the joint angles), writes only its output argument
 // (which must not alias an input), and is straight-line code: no heap, no
-// exceptions, no loops, no recursion. The operation counts are those of the
+// exceptions (every function is noexcept), no loops, no recursion. The operation counts are those of the
 // emitted code.
 #ifndef {{GUARD}}
 #define {{GUARD}}
@@ -78,44 +78,44 @@ struct Configuration {
 };
 
 /// Fills `cfg` from the joint positions q (rad or m): {{TRIG_COUNT}} sine/cosine pairs.
-void make_configuration(const JointVector& q, Configuration& cfg);
+void make_configuration(const JointVector& q, Configuration& cfg) noexcept;
 
 /// Every link frame in the base frame. {{COST_LINK_FRAMES}}
-void link_frames(const Configuration& cfg, LinkFrames& frames);
+void link_frames(const Configuration& cfg, LinkFrames& frames) noexcept;
 
 /// The end-effector frame (frame {{DOF}}) in the base frame. {{COST_END_EFFECTOR_POSE}}
-void end_effector_pose(const Configuration& cfg, Frame& pose);
+void end_effector_pose(const Configuration& cfg, Frame& pose) noexcept;
 
 /// The geometric Jacobian in the base frame at the end-effector origin. {{COST_JACOBIAN}}
-void jacobian(const Configuration& cfg, Jacobian& jac);
+void jacobian(const Configuration& cfg, Jacobian& jac) noexcept;
 {{DETERMINANT_DECLARATION}}
 /// Gravity torque g(q). {{COST_GRAVITY_TORQUE}}
-void gravity_torque(const Configuration& cfg, JointVector& grav);
+void gravity_torque(const Configuration& cfg, JointVector& grav) noexcept;
 
 /// Joint-space mass matrix M(q), with reflected motor inertia; symmetric. {{COST_MASS_MATRIX}}
-void mass_matrix(const Configuration& cfg, JointMatrix& mass);
+void mass_matrix(const Configuration& cfg, JointMatrix& mass) noexcept;
 
 /// The diagonal of M(q) (the "diagonal" model of MOD.DYN.KE). {{COST_MASS_MATRIX_DIAGONAL}}
-void mass_matrix_diagonal(const Configuration& cfg, JointVector& diag);
+void mass_matrix_diagonal(const Configuration& cfg, JointVector& diag) noexcept;
 
 /// M at kNominalConfiguration, folded at generation time (the "constant" model of
 /// MOD.DYN.KE).
-void mass_matrix_nominal(JointMatrix& mass);
+void mass_matrix_nominal(JointMatrix& mass) noexcept;
 
 /// Coriolis and centrifugal torque C(q, qd) qd. {{COST_CORIOLIS_TORQUE}}
-void coriolis_torque(const Configuration& cfg, const JointVector& qd, JointVector& cor);
+void coriolis_torque(const Configuration& cfg, const JointVector& qd, JointVector& cor) noexcept;
 
 /// N(q, qd) = C(q, qd) qd + g(q) (the "full" model of MOD.DYN.ETC). {{COST_NONLINEAR_TORQUE}}
-void nonlinear_torque(const Configuration& cfg, const JointVector& qd, JointVector& nle);
+void nonlinear_torque(const Configuration& cfg, const JointVector& qd, JointVector& nle) noexcept;
 
 /// Inverse dynamics by RNEA: tau = M(q) qdd + C(q, qd) qd + g(q), without forming M.
 /// {{COST_INVERSE_DYNAMICS}}
-void inverse_dynamics(const Configuration& cfg, const JointVector& qd, const JointVector& qdd, JointVector& tau);
+void inverse_dynamics(const Configuration& cfg, const JointVector& qd, const JointVector& qdd, JointVector& tau) noexcept;
 
 /// Joint-side friction torque the actuators must overcome at velocity qd:
 /// gear_ratio^2 * viscous_friction * qd + |gear_ratio| * coulomb_friction * sign(qd)
 /// (sign(0) = 0); zero for a joint without actuator data.
-void friction_torque(const JointVector& qd, JointVector& tau_f);
+void friction_torque(const JointVector& qd, JointVector& tau_f) noexcept;
 
 }  // namespace {{NAMESPACE}}
 

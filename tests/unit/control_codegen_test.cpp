@@ -77,6 +77,32 @@ TEST(ControlCodegen, WritesModelControlAndGlueFiles) {
   EXPECT_EQ(hpp.find("new "), std::string::npos);
 }
 
+std::size_t count_of(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+// The sines and cosines are made once per tick: in the robot adapter's
+// ModelCache::at (and the hold's bias), never in a law or one of its helpers.
+TEST(ControlCodegen, OneConfigurationPerTickThroughTheModelCache) {
+  const std::string dir = scratch("model_cache");
+  ASSERT_EQ(build_cell43(dir, true).status, kExitOk);
+  const std::string hpp = testing::read_text(dir + "/cell43_par_control.hpp");
+  const std::string cpp = testing::read_text(dir + "/cell43_par_control.cpp");
+  EXPECT_EQ(count_of(cpp, "make_configuration("), 2U);  // ModelCache::at, GravityHold::add_bias
+  EXPECT_NE(cpp.find("const rtgen_robot_puma560::Configuration& ModelCache::at(const Vec& q) noexcept {"),
+            std::string::npos);
+  // Every law's model part and tool frame read the cache; each arm class owns one.
+  EXPECT_EQ(count_of(cpp, "dynamics_.update(model_.at(q), q_dot);"), 2 * count_of(hpp, "::Dynamics dynamics_;"));
+  EXPECT_EQ(count_of(hpp, "::ModelCache model_{};"), count_of(hpp, "::Dynamics dynamics_;"));
+  EXPECT_GT(count_of(cpp, "tool_frame(model_.at(q), "), 0U);
+  EXPECT_EQ(count_of(cpp, "tool_frame(q, "), 0U);
+  // A non-finite torque is caught by a real finiteness test.
+  EXPECT_NE(cpp.find("std::isfinite(value) ? value : 0.0"), std::string::npos);
+  EXPECT_EQ(cpp.find("value == value"), std::string::npos);
+}
+
 TEST(ControlCodegen, SameInputsGiveTheSameBytes) {
   const std::string a = scratch("same_a");
   const std::string b = scratch("same_b");

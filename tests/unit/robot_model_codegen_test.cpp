@@ -96,6 +96,22 @@ TEST(RobotModelCodegen, WritesOneHeaderAndOneSource) {
   }
 }
 
+// Every model function is noexcept, declared and defined so.
+TEST(RobotModelCodegen, EveryFunctionIsNoexcept) {
+  const std::vector<GeneratedFile> files = generate_puma();
+  for (const char* name : {"make_configuration", "link_frames", "end_effector_pose", "jacobian", "gravity_torque",
+                           "mass_matrix", "mass_matrix_diagonal", "mass_matrix_nominal", "coriolis_torque",
+                           "nonlinear_torque", "inverse_dynamics", "friction_torque", "double jacobian_determinant"}) {
+    const std::string head = std::string(name).find(' ') == std::string::npos ? "void " + std::string(name) : name;
+    const std::size_t declared = files[0].text.find("\n" + head + "(");
+    ASSERT_NE(declared, std::string::npos) << name;
+    const std::string declaration = files[0].text.substr(declared, files[0].text.find(';', declared) - declared);
+    EXPECT_NE(declaration.find(") noexcept"), std::string::npos) << declaration;
+    const std::string body = function_body(files[1].text, name);
+    EXPECT_NE(body.substr(0, body.find('{')).find(") noexcept "), std::string::npos) << name;
+  }
+}
+
 TEST(RobotModelCodegen, SameInputSameBytes) {
   const std::vector<GeneratedFile> first = generate_puma();
   const std::vector<GeneratedFile> second = generate_puma();

@@ -304,7 +304,7 @@ private:
       body += "  cfg.sin_theta" + index(i) + " = std::sin(" + theta + ");\n";
       body += "  cfg.cos_theta" + index(i) + " = std::cos(" + theta + ");\n";
     }
-    return "void make_configuration(const JointVector& q, Configuration& cfg) {\n" + body + "}\n";
+    return "void make_configuration(const JointVector& q, Configuration& cfg) noexcept {\n" + body + "}\n";
   }
 
   bool has_coulomb_friction() const {
@@ -334,19 +334,19 @@ private:
       body += "  tau_f.v" + index(i) + " = " + (value.empty() ? "0.0" : value) + ";\n";
     }
     if (!reads_qd) body = "  static_cast<void>(qd);\n" + body;
-    return "void friction_torque(const JointVector& qd, JointVector& tau_f) {\n" + body + "}\n";
+    return "void friction_torque(const JointVector& qd, JointVector& tau_f) noexcept {\n" + body + "}\n";
   }
 
   static std::string determinant_declaration(const EmittedCode& code) {
     return "\n/// det J, for J made by jacobian() (6 joints: J is square); the entries that are\n"
            "/// structurally constant are not read. " + cost_text(code.stats) +
-           "\ndouble jacobian_determinant(const Jacobian& jac);\n";
+           "\ndouble jacobian_determinant(const Jacobian& jac) noexcept;\n";
   }
 
   static std::string determinant_function(const EmittedCode& code) {
     return "// det J by Laplace expansion, each minor once; reads only the entries of J that are not\n"
            "// structurally constant. " + cost_text(code.stats) + "\n"
-           "double jacobian_determinant(const Jacobian& jac) {\n" +
+           "double jacobian_determinant(const Jacobian& jac) noexcept {\n" +
            (code.inputs_read.empty() ? "  static_cast<void>(jac);\n" : "") + code.text + "  return det;\n}\n";
   }
 
@@ -354,7 +354,7 @@ private:
     if (!has_coulomb_friction()) return "";
     return "namespace {\n\n"
            "/// 1, -1, or 0 at rest (Coulomb friction is taken as zero at zero velocity).\n"
-           "double sign_of(double x) { return (x > 0.0) ? 1.0 : ((x < 0.0) ? -1.0 : 0.0); }\n\n"
+           "double sign_of(double x) noexcept { return (x > 0.0) ? 1.0 : ((x < 0.0) ? -1.0 : 0.0); }\n\n"
            "}  // namespace\n";
   }
 
@@ -369,7 +369,7 @@ private:
       });
       if (!read) unused += "  static_cast<void>(" + parameter + ");\n";
     }
-    return "// " + doc + " " + cost_text(code.stats) + "\n" + signature + " {\n" + unused + code.text + "}\n";
+    return "// " + doc + " " + cost_text(code.stats) + "\n" + signature + " noexcept {\n" + unused + code.text + "}\n";
   }
 
   std::string functions(const std::map<std::string, EmittedCode>& bodies) const {

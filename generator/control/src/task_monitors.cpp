@@ -49,7 +49,7 @@ std::string monitor_expr(const TaskSpec& task, const MonitorSpec& m, const Contr
     case MonitorKind::JointLimits:
       return arm_namespace(*context.robot_of(task)) + "::limit_distance(q) < " + th;
     case MonitorKind::Singularity:
-      return "std::fabs(" + arm_namespace(*context.robot_of(task)) + "::jacobian_determinant(q)) < " + th;
+      return "std::fabs(" + arm_namespace(*context.robot_of(task)) + "::jacobian_determinant(model_.at(q))) < " + th;
     case MonitorKind::BackToInitial:
       return "left_home_ && (home_norm < " + th + ")";
     case MonitorKind::ForceThreshold:

@@ -24,6 +24,11 @@
 //   (b) force_threshold: during FollowContour, or during Approach, the sensor
 //       reads a 60 N spike (a collision): the task's monitor raises R1ForceHigh
 //       (max 50 N) and its type-3 observer aborts the application.
+//   (c) the generated glue on its own, through an ActivityContext: a force
+//       sample with a NaN or +-inf channel is not used (read_force keeps the
+//       previous force; contact detection sees no contact), a NaN or +-inf
+//       torque is sent as 0, and the law's ModelCache gives the configuration of
+//       the q asked for, the one make_configuration gives, bit for bit.
 //
 //===----------------------------------------------------------------------===//
 #include <gtest/gtest.h>
@@ -31,11 +36,16 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <limits>
 #include <memory>
 
 #include "contour45_contour_application.hpp"
 #include "kdl_puma_plant.hpp"
+#include "rtgen_rt/activity_context.hpp"
+#include "rtgen_rt/condition_board.hpp"
+#include "rtgen_rt/exec_slot.hpp"
 #include "rtgen_rt/memory_hal.hpp"
+#include "rtgen_rt/resource_table.hpp"
 
 namespace {
 
@@ -322,6 +332,117 @@ TEST(GeneratedControl, Contour45ForceThresholdAbortsOnASpike) {
   ASSERT_GT(approach.aborted, 0);
   EXPECT_LE(approach.aborted, 1002);
   EXPECT_EQ(approach.follow_starts, 0U);
+}
+
+// ---- Non-finite values (templates/control.cpp.tpl read_force, control_robot.cpp.tpl
+// write_torque): a sensor sample or a torque that is NaN or +-inf is not used.
+
+// One activity's context over a MemoryHal, as the machine gives it.
+struct ContextFixture {
+  rtgen_rt::MemoryHal<app::kResourceCount, 4U> hal;
+  rtgen_rt::ResourceSlot resource_slots[app::kResourceCount];
+  rtgen_rt::ResourceTable resources{resource_slots, app::kResourceCount};
+  rtgen_rt::ConditionCell cells[app::kConditionCount];
+  rtgen_rt::ConditionBoard conditions{cells, app::kConditionCount};
+  rtgen_rt::ActivityEnvironment environment{};
+  rtgen_rt::ExecSlot slot{};
+  app::puma560_control::GravityHold hold;
+
+  ContextFixture() {
+    EXPECT_EQ(resources.configure(app::kResourceR1, app::puma560_control::resource_config(hold)),
+              rtgen_rt::ConfigError::kNone);
+    environment.hal = &hal;
+    environment.conditions = &conditions;
+    environment.resources = &resources;
+    environment.base_period_ns = 1000000U;
+    slot.resource = app::kResourceR1;
+  }
+  rtgen_rt::ActivityContext context() { return rtgen_rt::ActivityContext(environment, slot, 0U); }
+  void force(double fx, double fy, double fz) {
+    hal.set_sensor(app::kSensorR1_force, 0U, fx);
+    hal.set_sensor(app::kSensorR1_force, 1U, fy);
+    hal.set_sensor(app::kSensorR1_force, 2U, fz);
+  }
+};
+
+TEST(GeneratedControl, NonFiniteForceSamplesAreRejected) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  ContextFixture f;
+  rtgen_rt::ActivityContext context = f.context();
+  rtgen_rt::control::Vec3 force{{1.0, 2.0, 3.0}};
+  for (const double bad : {inf, -inf, nan}) {
+    for (std::uint8_t channel = 0U; channel < 3U; ++channel) {
+      f.force(10.0, 10.0, 10.0);
+      f.hal.set_sensor(app::kSensorR1_force, channel, bad);
+      EXPECT_FALSE(app::read_force(context, app::kSensorR1_force, force)) << bad << " on channel " << int(channel);
+      EXPECT_EQ(force.v[0], 1.0);  // the previous force is kept
+      EXPECT_EQ(force.v[1], 2.0);
+      EXPECT_EQ(force.v[2], 3.0);
+    }
+  }
+  f.force(10.0, -20.0, 30.0);
+  EXPECT_TRUE(app::read_force(context, app::kSensorR1_force, force));
+  EXPECT_EQ(force.v[1], -20.0);
+  // Contact detection on an infinite sample: no contact (the force is held at 0).
+  app::ForceContactActivity contact{app::kSensorR1_force, 0U, 1.0};
+  contact.start(context);
+  f.force(inf, 0.0, 0.0);
+  EXPECT_EQ(contact.step(0U, context), rtgen_rt::StepResult::kRunning);
+  f.force(5.0, 0.0, 0.0);
+  EXPECT_EQ(contact.step(0U, context), rtgen_rt::StepResult::kDone);
+}
+
+TEST(GeneratedControl, NonFiniteTorquesAreSentAsZero) {
+  const double inf = std::numeric_limits<double>::infinity();
+  ContextFixture f;
+  rtgen_rt::ActivityContext context = f.context();
+  app::puma560_control::Vec tau{{inf, -inf, std::numeric_limits<double>::quiet_NaN(), 1.5, -2.5, 1.0e9}};
+  app::puma560_control::write_torque(context, tau);
+  ASSERT_TRUE(f.slot.command_valid);
+  EXPECT_EQ(f.slot.command.mode, rtgen_rt::CommandMode::kTorque);
+  EXPECT_EQ(f.slot.command.value[0], 0.0);  // +inf: not the effort limit
+  EXPECT_EQ(f.slot.command.value[1], 0.0);  // -inf
+  EXPECT_EQ(f.slot.command.value[2], 0.0);  // NaN
+  EXPECT_EQ(f.slot.command.value[3], 1.5);
+  EXPECT_EQ(f.slot.command.value[4], -2.5);
+  EXPECT_EQ(f.slot.command.value[5], model::kEffortLimit[5]);  // finite: clamped
+}
+
+// ModelCache (templates/control_robot.cpp.tpl): one configuration per q, made again
+// when a helper asks for another q, and always the one make_configuration gives.
+void expect_configuration_of(const rtgen_robot_puma560::Configuration& cfg, const app::puma560_control::Vec& q) {
+  model::JointVector mq{};
+  for (unsigned i = 0; i < 6; ++i) mq.v[i] = q.v[i];
+  model::Configuration expected{};
+  model::make_configuration(mq, expected);
+  for (unsigned i = 0; i < 6; ++i) {
+    EXPECT_EQ(cfg.q.v[i], expected.q.v[i]) << i;
+    EXPECT_EQ(cfg.sin_theta[i], expected.sin_theta[i]) << i;
+    EXPECT_EQ(cfg.cos_theta[i], expected.cos_theta[i]) << i;
+  }
+}
+
+TEST(GeneratedControl, ModelCacheFollowsTheAskedConfiguration) {
+  const app::puma560_control::Vec q1{{0.3, 1.2, -2.4, 0.1, -0.9, 0.5}};
+  const app::puma560_control::Vec q2{{-0.7, 0.4, 0.8, -1.1, 0.6, -0.2}};
+  app::puma560_control::ModelCache cache;
+  const model::Configuration& first = cache.at(q1);
+  expect_configuration_of(first, q1);
+  EXPECT_EQ(&cache.at(q1), &first);  // the same storage, no copy
+  expect_configuration_of(cache.at(q2), q2);
+  expect_configuration_of(cache.at(q1), q1);
+  // g(q) through the cache, for a q the cache does not hold yet.
+  app::puma560_control::Vec g{};
+  app::puma560_control::Gravity{cache}(q2, g);
+  model::JointVector mq{};
+  for (unsigned i = 0; i < 6; ++i) mq.v[i] = q2.v[i];
+  model::Configuration cfg{};
+  model::make_configuration(mq, cfg);
+  model::JointVector expected{};
+  model::gravity_torque(cfg, expected);
+  for (unsigned i = 0; i < 6; ++i) EXPECT_EQ(g.v[i], expected.v[i]) << i;
+  expect_configuration_of(cache.at(q2), q2);
 }
 
 }  // namespace

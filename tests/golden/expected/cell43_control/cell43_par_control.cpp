@@ -2,6 +2,7 @@
 #include "cell43_par_control.hpp"
 
 #include <cmath>
+#include <cstring>
 
 namespace rtgen_app_cell43_par {
 
@@ -17,11 +18,27 @@ rtgen_robot_puma560::JointVector to_model(const Vec& x) noexcept {
   return out;
 }
 
+void gravity_at(const rtgen_robot_puma560::Configuration& cfg, Vec& g) noexcept {
+  rtgen_robot_puma560::JointVector out{};
+  rtgen_robot_puma560::gravity_torque(cfg, out);
+  for (std::uint32_t i = 0U; i < kDof; ++i) {
+    g.v[i] = out.v[i];
+  }
+}
+
 }  // namespace
 
-void Dynamics::update(const Vec& q, const Vec& q_dot) noexcept {
-  rtgen_robot_puma560::Configuration cfg{};
-  rtgen_robot_puma560::make_configuration(to_model(q), cfg);
+const rtgen_robot_puma560::Configuration& ModelCache::at(const Vec& q) noexcept {
+  // Bit for bit (0.0 and -0.0 differ, a NaN equals itself): the result is always
+  // make_configuration(q)'s.
+  if (!valid_ || (std::memcmp(cfg_.q.v, q.v, sizeof(cfg_.q.v)) != 0)) {
+    rtgen_robot_puma560::make_configuration(to_model(q), cfg_);
+    valid_ = true;
+  }
+  return cfg_;
+}
+
+void Dynamics::update(const rtgen_robot_puma560::Configuration& cfg, const Vec& q_dot) noexcept {
   if (mass_model_ == MassModel::kFull) {
     rtgen_robot_puma560::mass_matrix(cfg, mass_);
   } else if (mass_model_ == MassModel::kDiagonal) {
@@ -55,21 +72,15 @@ void Dynamics::operator()(const Vec& q, const Vec& q_dot, const Vec& qdd, Vec& t
   }
 }
 
-void Gravity::operator()(const Vec& q, Vec& g) const noexcept {
-  rtgen_robot_puma560::Configuration cfg{};
-  rtgen_robot_puma560::make_configuration(to_model(q), cfg);
-  rtgen_robot_puma560::JointVector out{};
-  rtgen_robot_puma560::gravity_torque(cfg, out);
-  for (std::uint32_t i = 0U; i < kDof; ++i) {
-    g.v[i] = out.v[i];
-  }
-}
+void Gravity::operator()(const Vec& q, Vec& g) const noexcept { gravity_at(model.at(q), g); }
 
 void GravityHold::add_bias(rtgen_rt::ResourceId resource, const rtgen_rt::JointState& measured, double* torque,
                            std::uint8_t axis_count) const {
   static_cast<void>(resource);
+  rtgen_robot_puma560::Configuration cfg{};
+  rtgen_robot_puma560::make_configuration(to_model(positions(measured)), cfg);
   Vec g{};
-  Gravity{}(positions(measured), g);
+  gravity_at(cfg, g);
   for (std::uint32_t i = 0U; (i < kDof) && (i < axis_count); ++i) {
     torque[i] += g.v[i];
   }
@@ -91,9 +102,7 @@ Vec velocities(const rtgen_rt::JointState& state) noexcept {
   return out;
 }
 
-void tool_frame(const Vec& q, rtgen_rt::control::Pose& pose, Jac& jac) noexcept {
-  rtgen_robot_puma560::Configuration cfg{};
-  rtgen_robot_puma560::make_configuration(to_model(q), cfg);
+void tool_frame(const rtgen_robot_puma560::Configuration& cfg, rtgen_rt::control::Pose& pose, Jac& jac) noexcept {
   rtgen_robot_puma560::Frame frame{};
   rtgen_robot_puma560::end_effector_pose(cfg, frame);
   rtgen_robot_puma560::Jacobian mj{};
@@ -122,9 +131,7 @@ double limit_distance(const Vec& q) noexcept {
   return nearest;
 }
 
-double jacobian_determinant(const Vec& q) noexcept {
-  rtgen_robot_puma560::Configuration cfg{};
-  rtgen_robot_puma560::make_configuration(to_model(q), cfg);
+double jacobian_determinant(const rtgen_robot_puma560::Configuration& cfg) noexcept {
   rtgen_robot_puma560::Jacobian jac{};
   rtgen_robot_puma560::jacobian(cfg, jac);
   return rtgen_robot_puma560::jacobian_determinant(jac);
@@ -153,8 +160,8 @@ void write_torque(rtgen_rt::ActivityContext& context, const Vec& tau) noexcept {
   for (std::uint32_t i = 0U; i < kDof; ++i) {
     const double limit = rtgen_robot_puma560::kEffortLimit[i];
     const double value = tau.v[i];
-    // A non-finite torque (a failed model evaluation) is sent as 0.
-    const double finite = (value == value) ? value : 0.0;
+    // A non-finite torque (a failed model evaluation: NaN or +-inf) is sent as 0.
+    const double finite = std::isfinite(value) ? value : 0.0;
     command.value[i] = (finite > limit) ? limit : ((finite < -limit) ? -limit : finite);
   }
   context.write_command(command);
@@ -296,12 +303,12 @@ void RAgripOnBeltAControl::start(rtgen_rt::ActivityContext& context) {
   const puma560_control::Vec q_dot = puma560_control::velocities(context.joints());
   rtgen_rt::control::Pose pose{};
   puma560_control::Jac jac{};
-  puma560_control::tool_frame(q, pose, jac);
+  puma560_control::tool_frame(model_.at(q), pose, jac);
   start_position_ = pose.p;
   const rtgen_rt::control::Pose from{pose.p, rtgen_rt::control::Rotation::identity()};
   const rtgen_rt::control::Pose to{goal_position(), rtgen_rt::control::Rotation::identity()};
   trajectory_.configure(from, to, kDuration);
-  dynamics_.update(q, q_dot);
+  dynamics_.update(model_.at(q), q_dot);
   left_home_ = false;
   context.publish(rtgen_rt::index_of(Condition::RAtrackingError), false);  // plans/cell43/tasks.yaml:93:11
   context.publish(rtgen_rt::index_of(Condition::RAgripTimeout), false);  // plans/cell43/tasks.yaml:94:11
@@ -311,7 +318,7 @@ rtgen_rt::StepResult RAgripOnBeltAControl::step(std::uint16_t part, rtgen_rt::Ac
   const puma560_control::Vec q = puma560_control::positions(context.joints());
   const puma560_control::Vec q_dot = puma560_control::velocities(context.joints());
   if (part == 0U) {  // model part: M^, N^ (mass_model kConstant, nonlinear_model kGravity, every 1 ticks)
-    dynamics_.update(q, q_dot);
+    dynamics_.update(model_.at(q), q_dot);
     return rtgen_rt::StepResult::kRunning;
   }
   const double t = context.seconds_since_start();
@@ -319,7 +326,7 @@ rtgen_rt::StepResult RAgripOnBeltAControl::step(std::uint16_t part, rtgen_rt::Ac
   trajectory_.sample(t, reference);
   rtgen_rt::control::Pose pose{};
   puma560_control::Jac jac{};
-  puma560_control::tool_frame(q, pose, jac);
+  puma560_control::tool_frame(model_.at(q), pose, jac);
   rtgen_rt::control::Mat<3U, puma560_control::kDof> w{};
   rtgen_rt::control::Vec3 e1{};
   rtgen_rt::control::Vec3 de1_dt{};
@@ -384,13 +391,13 @@ void RAmoveToLHControl::start(rtgen_rt::ActivityContext& context) {
   const puma560_control::Vec q = puma560_control::positions(context.joints());
   const puma560_control::Vec q_dot = puma560_control::velocities(context.joints());
   puma560_control::Jac jac{};
-  puma560_control::tool_frame(q, start_pose_, jac);
+  puma560_control::tool_frame(model_.at(q), start_pose_, jac);
   trajectory_.configure(start_pose_, goal_pose(), kDuration);
   const double period_s = static_cast<double>(context.base_period_ns()) * 1.0e-9 * static_cast<double>(kPeriod);
   law_ = rtgen_rt::control::TaskSpaceNewton<puma560_control::kDof>(rtgen_rt::control::TaskSpaceNewtonConfig{
       kGains, kTaskSpaceDamping, period_s, rtgen_rt::control::JdotModel::kBackwardDifference});
   law_.reset();
-  dynamics_.update(q, q_dot);
+  dynamics_.update(model_.at(q), q_dot);
   left_home_ = false;
   context.publish(rtgen_rt::index_of(Condition::RAatLH), false);  // plans/cell43/tasks.yaml:117:11
   context.publish(rtgen_rt::index_of(Condition::RAtrackingError), false);  // plans/cell43/tasks.yaml:118:11
@@ -400,7 +407,7 @@ rtgen_rt::StepResult RAmoveToLHControl::step(std::uint16_t part, rtgen_rt::Activ
   const puma560_control::Vec q = puma560_control::positions(context.joints());
   const puma560_control::Vec q_dot = puma560_control::velocities(context.joints());
   if (part == 0U) {  // model part: M^, N^ (mass_model kConstant, nonlinear_model kGravity, every 1 ticks)
-    dynamics_.update(q, q_dot);
+    dynamics_.update(model_.at(q), q_dot);
     return rtgen_rt::StepResult::kRunning;
   }
   const double t = context.seconds_since_start();
@@ -408,7 +415,7 @@ rtgen_rt::StepResult RAmoveToLHControl::step(std::uint16_t part, rtgen_rt::Activ
   trajectory_.sample(t, reference);
   rtgen_rt::control::Pose pose{};
   puma560_control::Jac jac{};
-  puma560_control::tool_frame(q, pose, jac);
+  puma560_control::tool_frame(model_.at(q), pose, jac);
   rtgen_rt::control::PoseTaskError<puma560_control::kDof> error{};
   rtgen_rt::control::se3_tracking_error(pose, jac, q_dot, reference, error);
   puma560_control::Vec tau{};
@@ -494,13 +501,13 @@ void RAmoveToBeltAControl::start(rtgen_rt::ActivityContext& context) {
   const puma560_control::Vec q = puma560_control::positions(context.joints());
   const puma560_control::Vec q_dot = puma560_control::velocities(context.joints());
   puma560_control::Jac jac{};
-  puma560_control::tool_frame(q, start_pose_, jac);
+  puma560_control::tool_frame(model_.at(q), start_pose_, jac);
   trajectory_.configure(start_pose_, goal_pose(), kDuration);
   const double period_s = static_cast<double>(context.base_period_ns()) * 1.0e-9 * static_cast<double>(kPeriod);
   law_ = rtgen_rt::control::TaskSpaceNewton<puma560_control::kDof>(rtgen_rt::control::TaskSpaceNewtonConfig{
       kGains, kTaskSpaceDamping, period_s, rtgen_rt::control::JdotModel::kBackwardDifference});
   law_.reset();
-  dynamics_.update(q, q_dot);
+  dynamics_.update(model_.at(q), q_dot);
   left_home_ = false;
   context.publish(rtgen_rt::index_of(Condition::RAatBeltA), false);  // plans/cell43/tasks.yaml:148:11
   context.publish(rtgen_rt::index_of(Condition::RAtrackingError), false);  // plans/cell43/tasks.yaml:149:11
@@ -510,7 +517,7 @@ rtgen_rt::StepResult RAmoveToBeltAControl::step(std::uint16_t part, rtgen_rt::Ac
   const puma560_control::Vec q = puma560_control::positions(context.joints());
   const puma560_control::Vec q_dot = puma560_control::velocities(context.joints());
   if (part == 0U) {  // model part: M^, N^ (mass_model kConstant, nonlinear_model kGravity, every 1 ticks)
-    dynamics_.update(q, q_dot);
+    dynamics_.update(model_.at(q), q_dot);
     return rtgen_rt::StepResult::kRunning;
   }
   const double t = context.seconds_since_start();
@@ -518,7 +525,7 @@ rtgen_rt::StepResult RAmoveToBeltAControl::step(std::uint16_t part, rtgen_rt::Ac
   trajectory_.sample(t, reference);
   rtgen_rt::control::Pose pose{};
   puma560_control::Jac jac{};
-  puma560_control::tool_frame(q, pose, jac);
+  puma560_control::tool_frame(model_.at(q), pose, jac);
   rtgen_rt::control::PoseTaskError<puma560_control::kDof> error{};
   rtgen_rt::control::se3_tracking_error(pose, jac, q_dot, reference, error);
   puma560_control::Vec tau{};
@@ -572,13 +579,13 @@ void RBmoveToLHControl::start(rtgen_rt::ActivityContext& context) {
   const puma560_control::Vec q = puma560_control::positions(context.joints());
   const puma560_control::Vec q_dot = puma560_control::velocities(context.joints());
   puma560_control::Jac jac{};
-  puma560_control::tool_frame(q, start_pose_, jac);
+  puma560_control::tool_frame(model_.at(q), start_pose_, jac);
   trajectory_.configure(start_pose_, goal_pose(), kDuration);
   const double period_s = static_cast<double>(context.base_period_ns()) * 1.0e-9 * static_cast<double>(kPeriod);
   law_ = rtgen_rt::control::TaskSpaceNewton<puma560_control::kDof>(rtgen_rt::control::TaskSpaceNewtonConfig{
       kGains, kTaskSpaceDamping, period_s, rtgen_rt::control::JdotModel::kBackwardDifference});
   law_.reset();
-  dynamics_.update(q, q_dot);
+  dynamics_.update(model_.at(q), q_dot);
   left_home_ = false;
   context.publish(rtgen_rt::index_of(Condition::RBatLH), false);  // plans/cell43/tasks.yaml:172:11
   context.publish(rtgen_rt::index_of(Condition::RBtrackingError), false);  // plans/cell43/tasks.yaml:173:11
@@ -588,7 +595,7 @@ rtgen_rt::StepResult RBmoveToLHControl::step(std::uint16_t part, rtgen_rt::Activ
   const puma560_control::Vec q = puma560_control::positions(context.joints());
   const puma560_control::Vec q_dot = puma560_control::velocities(context.joints());
   if (part == 0U) {  // model part: M^, N^ (mass_model kConstant, nonlinear_model kGravity, every 1 ticks)
-    dynamics_.update(q, q_dot);
+    dynamics_.update(model_.at(q), q_dot);
     return rtgen_rt::StepResult::kRunning;
   }
   const double t = context.seconds_since_start();
@@ -596,7 +603,7 @@ rtgen_rt::StepResult RBmoveToLHControl::step(std::uint16_t part, rtgen_rt::Activ
   trajectory_.sample(t, reference);
   rtgen_rt::control::Pose pose{};
   puma560_control::Jac jac{};
-  puma560_control::tool_frame(q, pose, jac);
+  puma560_control::tool_frame(model_.at(q), pose, jac);
   rtgen_rt::control::PoseTaskError<puma560_control::kDof> error{};
   rtgen_rt::control::se3_tracking_error(pose, jac, q_dot, reference, error);
   puma560_control::Vec tau{};
@@ -649,12 +656,12 @@ void RBgripOnLHControl::start(rtgen_rt::ActivityContext& context) {
   const puma560_control::Vec q_dot = puma560_control::velocities(context.joints());
   rtgen_rt::control::Pose pose{};
   puma560_control::Jac jac{};
-  puma560_control::tool_frame(q, pose, jac);
+  puma560_control::tool_frame(model_.at(q), pose, jac);
   start_position_ = pose.p;
   const rtgen_rt::control::Pose from{pose.p, rtgen_rt::control::Rotation::identity()};
   const rtgen_rt::control::Pose to{goal_position(), rtgen_rt::control::Rotation::identity()};
   trajectory_.configure(from, to, kDuration);
-  dynamics_.update(q, q_dot);
+  dynamics_.update(model_.at(q), q_dot);
   left_home_ = false;
   context.publish(rtgen_rt::index_of(Condition::RBtrackingError), false);  // plans/cell43/tasks.yaml:199:11
   context.publish(rtgen_rt::index_of(Condition::RBgripTimeout), false);  // plans/cell43/tasks.yaml:200:11
@@ -664,7 +671,7 @@ rtgen_rt::StepResult RBgripOnLHControl::step(std::uint16_t part, rtgen_rt::Activ
   const puma560_control::Vec q = puma560_control::positions(context.joints());
   const puma560_control::Vec q_dot = puma560_control::velocities(context.joints());
   if (part == 0U) {  // model part: M^, N^ (mass_model kConstant, nonlinear_model kGravity, every 1 ticks)
-    dynamics_.update(q, q_dot);
+    dynamics_.update(model_.at(q), q_dot);
     return rtgen_rt::StepResult::kRunning;
   }
   const double t = context.seconds_since_start();
@@ -672,7 +679,7 @@ rtgen_rt::StepResult RBgripOnLHControl::step(std::uint16_t part, rtgen_rt::Activ
   trajectory_.sample(t, reference);
   rtgen_rt::control::Pose pose{};
   puma560_control::Jac jac{};
-  puma560_control::tool_frame(q, pose, jac);
+  puma560_control::tool_frame(model_.at(q), pose, jac);
   rtgen_rt::control::Mat<3U, puma560_control::kDof> w{};
   rtgen_rt::control::Vec3 e1{};
   rtgen_rt::control::Vec3 de1_dt{};
@@ -737,13 +744,13 @@ void RBmoveToInsertPlaceControl::start(rtgen_rt::ActivityContext& context) {
   const puma560_control::Vec q = puma560_control::positions(context.joints());
   const puma560_control::Vec q_dot = puma560_control::velocities(context.joints());
   puma560_control::Jac jac{};
-  puma560_control::tool_frame(q, start_pose_, jac);
+  puma560_control::tool_frame(model_.at(q), start_pose_, jac);
   trajectory_.configure(start_pose_, goal_pose(), kDuration);
   const double period_s = static_cast<double>(context.base_period_ns()) * 1.0e-9 * static_cast<double>(kPeriod);
   law_ = rtgen_rt::control::TaskSpaceNewton<puma560_control::kDof>(rtgen_rt::control::TaskSpaceNewtonConfig{
       kGains, kTaskSpaceDamping, period_s, rtgen_rt::control::JdotModel::kBackwardDifference});
   law_.reset();
-  dynamics_.update(q, q_dot);
+  dynamics_.update(model_.at(q), q_dot);
   left_home_ = false;
   context.publish(rtgen_rt::index_of(Condition::RBatInsertPlace), false);  // plans/cell43/tasks.yaml:223:11
   context.publish(rtgen_rt::index_of(Condition::RBtrackingError), false);  // plans/cell43/tasks.yaml:224:11
@@ -753,7 +760,7 @@ rtgen_rt::StepResult RBmoveToInsertPlaceControl::step(std::uint16_t part, rtgen_
   const puma560_control::Vec q = puma560_control::positions(context.joints());
   const puma560_control::Vec q_dot = puma560_control::velocities(context.joints());
   if (part == 0U) {  // model part: M^, N^ (mass_model kConstant, nonlinear_model kGravity, every 1 ticks)
-    dynamics_.update(q, q_dot);
+    dynamics_.update(model_.at(q), q_dot);
     return rtgen_rt::StepResult::kRunning;
   }
   const double t = context.seconds_since_start();
@@ -761,7 +768,7 @@ rtgen_rt::StepResult RBmoveToInsertPlaceControl::step(std::uint16_t part, rtgen_
   trajectory_.sample(t, reference);
   rtgen_rt::control::Pose pose{};
   puma560_control::Jac jac{};
-  puma560_control::tool_frame(q, pose, jac);
+  puma560_control::tool_frame(model_.at(q), pose, jac);
   rtgen_rt::control::PoseTaskError<puma560_control::kDof> error{};
   rtgen_rt::control::se3_tracking_error(pose, jac, q_dot, reference, error);
   puma560_control::Vec tau{};
@@ -814,12 +821,12 @@ void RBinsertInPlaceControl::start(rtgen_rt::ActivityContext& context) {
   const puma560_control::Vec q_dot = puma560_control::velocities(context.joints());
   rtgen_rt::control::Pose pose{};
   puma560_control::Jac jac{};
-  puma560_control::tool_frame(q, pose, jac);
+  puma560_control::tool_frame(model_.at(q), pose, jac);
   start_position_ = pose.p;
   const rtgen_rt::control::Pose from{pose.p, rtgen_rt::control::Rotation::identity()};
   const rtgen_rt::control::Pose to{goal_position(), rtgen_rt::control::Rotation::identity()};
   trajectory_.configure(from, to, kDuration);
-  dynamics_.update(q, q_dot);
+  dynamics_.update(model_.at(q), q_dot);
   left_home_ = false;
   context.publish(rtgen_rt::index_of(Condition::RBinserted), false);  // plans/cell43/tasks.yaml:249:11
   context.publish(rtgen_rt::index_of(Condition::RBforceHigh), false);  // plans/cell43/tasks.yaml:250:11
@@ -830,7 +837,7 @@ rtgen_rt::StepResult RBinsertInPlaceControl::step(std::uint16_t part, rtgen_rt::
   const puma560_control::Vec q = puma560_control::positions(context.joints());
   const puma560_control::Vec q_dot = puma560_control::velocities(context.joints());
   if (part == 0U) {  // model part: M^, N^ (mass_model kConstant, nonlinear_model kGravity, every 1 ticks)
-    dynamics_.update(q, q_dot);
+    dynamics_.update(model_.at(q), q_dot);
     return rtgen_rt::StepResult::kRunning;
   }
   const double t = context.seconds_since_start();
@@ -838,7 +845,7 @@ rtgen_rt::StepResult RBinsertInPlaceControl::step(std::uint16_t part, rtgen_rt::
   trajectory_.sample(t, reference);
   rtgen_rt::control::Pose pose{};
   puma560_control::Jac jac{};
-  puma560_control::tool_frame(q, pose, jac);
+  puma560_control::tool_frame(model_.at(q), pose, jac);
   rtgen_rt::control::Mat<3U, puma560_control::kDof> w{};
   rtgen_rt::control::Vec3 e1{};
   rtgen_rt::control::Vec3 de1_dt{};

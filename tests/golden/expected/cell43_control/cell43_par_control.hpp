@@ -59,13 +59,28 @@ using Jac = rtgen_rt::control::Mat<6U, kDof>;
 enum class MassModel : std::uint8_t { kFull, kDiagonal, kConstant };
 enum class NonlinearModel : std::uint8_t { kFull, kGravity, kNone };
 
-/// M^ and N^ of CONT.NEW, refreshed by a law's model part (update), used by its
-/// torque part: tau = M^ qdd + N^.
+/// The sines and cosines of the joint angles at one q, made once per tick and
+/// shared by every model helper of a law: at(q) runs make_configuration only when
+/// q differs, bit for bit, from the q it holds. So the model part and the torque
+/// part of a tick, the tool frame, g(q) and det J read one configuration, and a
+/// helper asked for another q gets that q's. Each law owns one (an arm runs one
+/// law at a time); no heap.
+class ModelCache {
+ public:
+  const rtgen_robot_puma560::Configuration& at(const Vec& q) noexcept;
+
+ private:
+  rtgen_robot_puma560::Configuration cfg_{};
+  bool valid_ = false;
+};
+
+/// M^ and N^ of CONT.NEW, refreshed by a law's model part (update, at the
+/// configuration of the tick's q), used by its torque part: tau = M^ qdd + N^.
 class Dynamics {
  public:
   Dynamics(MassModel mass_model, NonlinearModel nonlinear_model) noexcept
       : mass_model_(mass_model), nonlinear_model_(nonlinear_model) {}
-  void update(const Vec& q, const Vec& q_dot) noexcept;
+  void update(const rtgen_robot_puma560::Configuration& cfg, const Vec& q_dot) noexcept;
   void operator()(const Vec& q, const Vec& q_dot, const Vec& qdd, Vec& tau) const noexcept;
 
  private:
@@ -75,8 +90,9 @@ class Dynamics {
   rtgen_robot_puma560::JointVector nonlinear_{};
 };
 
-/// g^(q), for CONT.GRA.
+/// g^(q), for CONT.GRA, at the configuration of the law's ModelCache.
 struct Gravity {
+  ModelCache& model;
   void operator()(const Vec& q, Vec& g) const noexcept;
 };
 
@@ -90,12 +106,13 @@ class GravityHold final : public rtgen_rt::HoldCompensation {
 /// q (or q') of a measured joint state.
 Vec positions(const rtgen_rt::JointState& state) noexcept;
 Vec velocities(const rtgen_rt::JointState& state) noexcept;
-/// Pose and geometric Jacobian (base frame) of the last link's frame.
-void tool_frame(const Vec& q, rtgen_rt::control::Pose& pose, Jac& jac) noexcept;
+/// Pose and geometric Jacobian (base frame) of the last link's frame at a
+/// configuration (ModelCache::at(q)).
+void tool_frame(const rtgen_robot_puma560::Configuration& cfg, rtgen_rt::control::Pose& pose, Jac& jac) noexcept;
 /// Smallest distance of a joint to one of its limits (negative beyond it).
 double limit_distance(const Vec& q) noexcept;
-/// det J(q) of the generated model.
-double jacobian_determinant(const Vec& q) noexcept;
+/// det J of the generated model at a configuration (ModelCache::at(q)).
+double jacobian_determinant(const rtgen_robot_puma560::Configuration& cfg) noexcept;
 Vec lower_limits() noexcept;
 Vec upper_limits() noexcept;
 /// Writes tau as a kTorque command, each joint clamped to its effort limit.
@@ -230,6 +247,7 @@ class RAgripOnBeltAControl final : public rtgen_rt::Activity {
   rtgen_rt::control::QuinticPoseTrajectory trajectory_{};
   puma560_control::Dynamics dynamics_;
   rtgen_rt::control::Vec3 start_position_{};
+  puma560_control::ModelCache model_{};  // one make_configuration per tick, shared by the law's helpers
   bool left_home_ = false;
   std::uint32_t starts_ = 0U;
   std::uint32_t kills_ = 0U;
@@ -257,6 +275,7 @@ class RAmoveToLHControl final : public rtgen_rt::Activity {
   rtgen_rt::control::TaskSpaceNewton<puma560_control::kDof> law_;
   puma560_control::Dynamics dynamics_;
   rtgen_rt::control::Pose start_pose_{};
+  puma560_control::ModelCache model_{};  // one make_configuration per tick, shared by the law's helpers
   bool left_home_ = false;
   std::uint32_t starts_ = 0U;
   std::uint32_t kills_ = 0U;
@@ -303,6 +322,7 @@ class RAmoveToBeltAControl final : public rtgen_rt::Activity {
   rtgen_rt::control::TaskSpaceNewton<puma560_control::kDof> law_;
   puma560_control::Dynamics dynamics_;
   rtgen_rt::control::Pose start_pose_{};
+  puma560_control::ModelCache model_{};  // one make_configuration per tick, shared by the law's helpers
   bool left_home_ = false;
   std::uint32_t starts_ = 0U;
   std::uint32_t kills_ = 0U;
@@ -330,6 +350,7 @@ class RBmoveToLHControl final : public rtgen_rt::Activity {
   rtgen_rt::control::TaskSpaceNewton<puma560_control::kDof> law_;
   puma560_control::Dynamics dynamics_;
   rtgen_rt::control::Pose start_pose_{};
+  puma560_control::ModelCache model_{};  // one make_configuration per tick, shared by the law's helpers
   bool left_home_ = false;
   std::uint32_t starts_ = 0U;
   std::uint32_t kills_ = 0U;
@@ -357,6 +378,7 @@ class RBgripOnLHControl final : public rtgen_rt::Activity {
   rtgen_rt::control::QuinticPoseTrajectory trajectory_{};
   puma560_control::Dynamics dynamics_;
   rtgen_rt::control::Vec3 start_position_{};
+  puma560_control::ModelCache model_{};  // one make_configuration per tick, shared by the law's helpers
   bool left_home_ = false;
   std::uint32_t starts_ = 0U;
   std::uint32_t kills_ = 0U;
@@ -384,6 +406,7 @@ class RBmoveToInsertPlaceControl final : public rtgen_rt::Activity {
   rtgen_rt::control::TaskSpaceNewton<puma560_control::kDof> law_;
   puma560_control::Dynamics dynamics_;
   rtgen_rt::control::Pose start_pose_{};
+  puma560_control::ModelCache model_{};  // one make_configuration per tick, shared by the law's helpers
   bool left_home_ = false;
   std::uint32_t starts_ = 0U;
   std::uint32_t kills_ = 0U;
@@ -411,6 +434,7 @@ class RBinsertInPlaceControl final : public rtgen_rt::Activity {
   rtgen_rt::control::QuinticPoseTrajectory trajectory_{};
   puma560_control::Dynamics dynamics_;
   rtgen_rt::control::Vec3 start_position_{};
+  puma560_control::ModelCache model_{};  // one make_configuration per tick, shared by the law's helpers
   bool left_home_ = false;
   std::uint32_t starts_ = 0U;
   std::uint32_t kills_ = 0U;

@@ -10,12 +10,12 @@ namespace rtgen_robot_puma560 {
 namespace {
 
 /// 1, -1, or 0 at rest (Coulomb friction is taken as zero at zero velocity).
-double sign_of(double x) { return (x > 0.0) ? 1.0 : ((x < 0.0) ? -1.0 : 0.0); }
+double sign_of(double x) noexcept { return (x > 0.0) ? 1.0 : ((x < 0.0) ? -1.0 : 0.0); }
 
 }  // namespace
 
 
-void make_configuration(const JointVector& q, Configuration& cfg) {
+void make_configuration(const JointVector& q, Configuration& cfg) noexcept {
   cfg.q = q;
   // joint 1 'waist' (plans/robots/puma560.yaml:70): theta = q.v[0]
   cfg.sin_theta[0] = std::sin(q.v[0]);
@@ -38,7 +38,7 @@ void make_configuration(const JointVector& q, Configuration& cfg) {
 }
 
 // Frames 1..6 in the base frame: 0T_i = 0T_{i-1} T_i. 64 multiplications, 34 additions.
-void link_frames(const Configuration& cfg, LinkFrames& frames) {
+void link_frames(const Configuration& cfg, LinkFrames& frames) noexcept {
   const double s1 = cfg.sin_theta[0];
   const double c1 = cfg.cos_theta[0];
   const double s2 = cfg.sin_theta[1];
@@ -180,7 +180,7 @@ void link_frames(const Configuration& cfg, LinkFrames& frames) {
 }
 
 // The end-effector frame 0T_6. 64 multiplications, 33 additions.
-void end_effector_pose(const Configuration& cfg, Frame& pose) {
+void end_effector_pose(const Configuration& cfg, Frame& pose) noexcept {
   const double s1 = cfg.sin_theta[0];
   const double c1 = cfg.cos_theta[0];
   const double s2 = cfg.sin_theta[1];
@@ -238,7 +238,7 @@ void end_effector_pose(const Configuration& cfg, Frame& pose) {
 }
 
 // Geometric Jacobian in the base frame at the end-effector origin. 54 multiplications, 30 additions.
-void jacobian(const Configuration& cfg, Jacobian& jac) {
+void jacobian(const Configuration& cfg, Jacobian& jac) noexcept {
   const double s1 = cfg.sin_theta[0];
   const double c1 = cfg.cos_theta[0];
   const double s2 = cfg.sin_theta[1];
@@ -327,7 +327,7 @@ void jacobian(const Configuration& cfg, Jacobian& jac) {
 
 // det J by Laplace expansion, each minor once; reads only the entries of J that are not
 // structurally constant. 18 multiplications, 8 additions.
-double jacobian_determinant(const Jacobian& jac) {
+double jacobian_determinant(const Jacobian& jac) noexcept {
   const double j00 = jac.m[0][0];
   const double j01 = jac.m[0][1];
   const double j02 = jac.m[0][2];
@@ -353,7 +353,7 @@ double jacobian_determinant(const Jacobian& jac) {
 }
 
 // Gravity torque: RNEA with qd = 0, qdd = 0. 90 multiplications, 51 additions.
-void gravity_torque(const Configuration& cfg, JointVector& grav) {
+void gravity_torque(const Configuration& cfg, JointVector& grav) noexcept {
   const double s2 = cfg.sin_theta[1];
   const double c2 = cfg.cos_theta[1];
   const double s3 = cfg.sin_theta[2];
@@ -418,7 +418,7 @@ void gravity_torque(const Configuration& cfg, JointVector& grav) {
 }
 
 // Mass matrix: column j is RNEA with qd = 0, qdd = e_j, no gravity. 287 multiplications, 186 additions.
-void mass_matrix(const Configuration& cfg, JointMatrix& mass) {
+void mass_matrix(const Configuration& cfg, JointMatrix& mass) noexcept {
   const double s2 = cfg.sin_theta[1];
   const double c2 = cfg.cos_theta[1];
   const double s3 = cfg.sin_theta[2];
@@ -599,7 +599,7 @@ void mass_matrix(const Configuration& cfg, JointMatrix& mass) {
 }
 
 // Diagonal of the mass matrix. 261 multiplications, 171 additions.
-void mass_matrix_diagonal(const Configuration& cfg, JointVector& diag) {
+void mass_matrix_diagonal(const Configuration& cfg, JointVector& diag) noexcept {
   const double s2 = cfg.sin_theta[1];
   const double c2 = cfg.cos_theta[1];
   const double s3 = cfg.sin_theta[2];
@@ -720,7 +720,7 @@ void mass_matrix_diagonal(const Configuration& cfg, JointVector& diag) {
 }
 
 // Mass matrix at kNominalConfiguration, folded at generation time. 0 multiplications, 0 additions.
-void mass_matrix_nominal(JointMatrix& mass) {
+void mass_matrix_nominal(JointMatrix& mass) noexcept {
   // row of joint 1 'waist' (plans/robots/puma560.yaml:70)
   mass.m[0][0] = 2.3373510522669996;
   mass.m[0][1] = (-0.829305154);
@@ -766,7 +766,7 @@ void mass_matrix_nominal(JointMatrix& mass) {
 }
 
 // C(q, qd) qd: RNEA with qdd = 0, no gravity. 245 multiplications, 164 additions.
-void coriolis_torque(const Configuration& cfg, const JointVector& qd, JointVector& cor) {
+void coriolis_torque(const Configuration& cfg, const JointVector& qd, JointVector& cor) noexcept {
   const double s2 = cfg.sin_theta[1];
   const double c2 = cfg.cos_theta[1];
   const double s3 = cfg.sin_theta[2];
@@ -894,7 +894,7 @@ void coriolis_torque(const Configuration& cfg, const JointVector& qd, JointVecto
 }
 
 // N = C(q, qd) qd + g(q): RNEA with qdd = 0. 245 multiplications, 166 additions.
-void nonlinear_torque(const Configuration& cfg, const JointVector& qd, JointVector& nle) {
+void nonlinear_torque(const Configuration& cfg, const JointVector& qd, JointVector& nle) noexcept {
   const double s2 = cfg.sin_theta[1];
   const double c2 = cfg.cos_theta[1];
   const double s3 = cfg.sin_theta[2];
@@ -1023,7 +1023,7 @@ void nonlinear_torque(const Configuration& cfg, const JointVector& qd, JointVect
 }
 
 // Inverse dynamics: RNEA. 266 multiplications, 193 additions.
-void inverse_dynamics(const Configuration& cfg, const JointVector& qd, const JointVector& qdd, JointVector& tau) {
+void inverse_dynamics(const Configuration& cfg, const JointVector& qd, const JointVector& qdd, JointVector& tau) noexcept {
   const double s2 = cfg.sin_theta[1];
   const double c2 = cfg.cos_theta[1];
   const double s3 = cfg.sin_theta[2];
@@ -1164,7 +1164,7 @@ void inverse_dynamics(const Configuration& cfg, const JointVector& qd, const Joi
   tau.v[5] = t72 + 0.19406450566800004 * qdd6;
 }
 
-void friction_torque(const JointVector& qd, JointVector& tau_f) {
+void friction_torque(const JointVector& qd, JointVector& tau_f) noexcept {
   // joint 1 'waist' (plans/robots/puma560.yaml:70): viscous G^2*B = 5.8018217679508, Coulomb |G|*Tc = 25.9836065
   tau_f.v[0] = 5.8018217679508 * qd.v[0] + 25.9836065 * sign_of(qd.v[0]);
   // joint 2 'shoulder' (plans/robots/puma560.yaml:81): viscous G^2*B = 9.496868641825001, Coulomb |G|*Tc = 10.6197775

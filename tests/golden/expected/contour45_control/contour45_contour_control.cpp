@@ -2,6 +2,7 @@
 #include "contour45_contour_control.hpp"
 
 #include <cmath>
+#include <cstring>
 
 namespace rtgen_app_contour45_contour {
 
@@ -17,11 +18,27 @@ rtgen_robot_puma560::JointVector to_model(const Vec& x) noexcept {
   return out;
 }
 
+void gravity_at(const rtgen_robot_puma560::Configuration& cfg, Vec& g) noexcept {
+  rtgen_robot_puma560::JointVector out{};
+  rtgen_robot_puma560::gravity_torque(cfg, out);
+  for (std::uint32_t i = 0U; i < kDof; ++i) {
+    g.v[i] = out.v[i];
+  }
+}
+
 }  // namespace
 
-void Dynamics::update(const Vec& q, const Vec& q_dot) noexcept {
-  rtgen_robot_puma560::Configuration cfg{};
-  rtgen_robot_puma560::make_configuration(to_model(q), cfg);
+const rtgen_robot_puma560::Configuration& ModelCache::at(const Vec& q) noexcept {
+  // Bit for bit (0.0 and -0.0 differ, a NaN equals itself): the result is always
+  // make_configuration(q)'s.
+  if (!valid_ || (std::memcmp(cfg_.q.v, q.v, sizeof(cfg_.q.v)) != 0)) {
+    rtgen_robot_puma560::make_configuration(to_model(q), cfg_);
+    valid_ = true;
+  }
+  return cfg_;
+}
+
+void Dynamics::update(const rtgen_robot_puma560::Configuration& cfg, const Vec& q_dot) noexcept {
   if (mass_model_ == MassModel::kFull) {
     rtgen_robot_puma560::mass_matrix(cfg, mass_);
   } else if (mass_model_ == MassModel::kDiagonal) {
@@ -55,21 +72,15 @@ void Dynamics::operator()(const Vec& q, const Vec& q_dot, const Vec& qdd, Vec& t
   }
 }
 
-void Gravity::operator()(const Vec& q, Vec& g) const noexcept {
-  rtgen_robot_puma560::Configuration cfg{};
-  rtgen_robot_puma560::make_configuration(to_model(q), cfg);
-  rtgen_robot_puma560::JointVector out{};
-  rtgen_robot_puma560::gravity_torque(cfg, out);
-  for (std::uint32_t i = 0U; i < kDof; ++i) {
-    g.v[i] = out.v[i];
-  }
-}
+void Gravity::operator()(const Vec& q, Vec& g) const noexcept { gravity_at(model.at(q), g); }
 
 void GravityHold::add_bias(rtgen_rt::ResourceId resource, const rtgen_rt::JointState& measured, double* torque,
                            std::uint8_t axis_count) const {
   static_cast<void>(resource);
+  rtgen_robot_puma560::Configuration cfg{};
+  rtgen_robot_puma560::make_configuration(to_model(positions(measured)), cfg);
   Vec g{};
-  Gravity{}(positions(measured), g);
+  gravity_at(cfg, g);
   for (std::uint32_t i = 0U; (i < kDof) && (i < axis_count); ++i) {
     torque[i] += g.v[i];
   }
@@ -91,9 +102,7 @@ Vec velocities(const rtgen_rt::JointState& state) noexcept {
   return out;
 }
 
-void tool_frame(const Vec& q, rtgen_rt::control::Pose& pose, Jac& jac) noexcept {
-  rtgen_robot_puma560::Configuration cfg{};
-  rtgen_robot_puma560::make_configuration(to_model(q), cfg);
+void tool_frame(const rtgen_robot_puma560::Configuration& cfg, rtgen_rt::control::Pose& pose, Jac& jac) noexcept {
   rtgen_robot_puma560::Frame frame{};
   rtgen_robot_puma560::end_effector_pose(cfg, frame);
   rtgen_robot_puma560::Jacobian mj{};
@@ -122,9 +131,7 @@ double limit_distance(const Vec& q) noexcept {
   return nearest;
 }
 
-double jacobian_determinant(const Vec& q) noexcept {
-  rtgen_robot_puma560::Configuration cfg{};
-  rtgen_robot_puma560::make_configuration(to_model(q), cfg);
+double jacobian_determinant(const rtgen_robot_puma560::Configuration& cfg) noexcept {
   rtgen_robot_puma560::Jacobian jac{};
   rtgen_robot_puma560::jacobian(cfg, jac);
   return rtgen_robot_puma560::jacobian_determinant(jac);
@@ -153,8 +160,8 @@ void write_torque(rtgen_rt::ActivityContext& context, const Vec& tau) noexcept {
   for (std::uint32_t i = 0U; i < kDof; ++i) {
     const double limit = rtgen_robot_puma560::kEffortLimit[i];
     const double value = tau.v[i];
-    // A non-finite torque (a failed model evaluation) is sent as 0.
-    const double finite = (value == value) ? value : 0.0;
+    // A non-finite torque (a failed model evaluation: NaN or +-inf) is sent as 0.
+    const double finite = std::isfinite(value) ? value : 0.0;
     command.value[i] = (finite > limit) ? limit : ((finite < -limit) ? -limit : finite);
   }
   context.write_command(command);
@@ -263,13 +270,13 @@ void ApproachControl::start(rtgen_rt::ActivityContext& context) {
   const puma560_control::Vec q = puma560_control::positions(context.joints());
   const puma560_control::Vec q_dot = puma560_control::velocities(context.joints());
   puma560_control::Jac jac{};
-  puma560_control::tool_frame(q, start_pose_, jac);
+  puma560_control::tool_frame(model_.at(q), start_pose_, jac);
   trajectory_.configure(start_pose_, goal_pose(), kDuration);
   const double period_s = static_cast<double>(context.base_period_ns()) * 1.0e-9 * static_cast<double>(kPeriod);
   law_ = rtgen_rt::control::TaskSpaceNewton<puma560_control::kDof>(rtgen_rt::control::TaskSpaceNewtonConfig{
       kGains, kTaskSpaceDamping, period_s, rtgen_rt::control::JdotModel::kBackwardDifference});
   law_.reset();
-  dynamics_.update(q, q_dot);
+  dynamics_.update(model_.at(q), q_dot);
   left_home_ = false;
   context.publish(rtgen_rt::index_of(Condition::R1ForceHigh), false);  // plans/contour45/tasks.yaml:50:11
 }
@@ -278,7 +285,7 @@ rtgen_rt::StepResult ApproachControl::step(std::uint16_t part, rtgen_rt::Activit
   const puma560_control::Vec q = puma560_control::positions(context.joints());
   const puma560_control::Vec q_dot = puma560_control::velocities(context.joints());
   if (part == 0U) {  // model part: M^, N^ (mass_model kConstant, nonlinear_model kGravity, every 1 ticks)
-    dynamics_.update(q, q_dot);
+    dynamics_.update(model_.at(q), q_dot);
     return rtgen_rt::StepResult::kRunning;
   }
   const double t = context.seconds_since_start();
@@ -286,7 +293,7 @@ rtgen_rt::StepResult ApproachControl::step(std::uint16_t part, rtgen_rt::Activit
   trajectory_.sample(t, reference);
   rtgen_rt::control::Pose pose{};
   puma560_control::Jac jac{};
-  puma560_control::tool_frame(q, pose, jac);
+  puma560_control::tool_frame(model_.at(q), pose, jac);
   rtgen_rt::control::PoseTaskError<puma560_control::kDof> error{};
   rtgen_rt::control::se3_tracking_error(pose, jac, q_dot, reference, error);
   puma560_control::Vec tau{};
@@ -355,7 +362,7 @@ void FollowContourControl::start(rtgen_rt::ActivityContext& context) {
   const puma560_control::Vec q = puma560_control::positions(context.joints());
   const puma560_control::Vec q_dot = puma560_control::velocities(context.joints());
   puma560_control::Jac jac{};
-  puma560_control::tool_frame(q, start_pose_, jac);
+  puma560_control::tool_frame(model_.at(q), start_pose_, jac);
   force_ = rtgen_rt::control::Vec3{};
   static_cast<void>(read_force(context, kForceSensor, force_));
   const rtgen_rt::control::Rotation held = start_pose_.r;  // orientation: hold (the attitude measured at start)
@@ -370,7 +377,7 @@ void FollowContourControl::start(rtgen_rt::ActivityContext& context) {
   const double period_s = static_cast<double>(context.base_period_ns()) * 1.0e-9 * static_cast<double>(kPeriod);
   law_ = rtgen_rt::control::ContourFollowing<puma560_control::kDof>(config(period_s));
   law_.start(start_pose_.p, held, normal);  // x_d(0): the initial contact point
-  dynamics_.update(q, q_dot);
+  dynamics_.update(model_.at(q), q_dot);
   left_home_ = false;
   context.publish(rtgen_rt::index_of(Condition::WATCHDOG), false);  // plans/contour45/tasks.yaml:85:11
   context.publish(rtgen_rt::index_of(Condition::JACOBIAN), false);  // plans/contour45/tasks.yaml:86:11
@@ -383,14 +390,14 @@ rtgen_rt::StepResult FollowContourControl::step(std::uint16_t part, rtgen_rt::Ac
   const puma560_control::Vec q = puma560_control::positions(context.joints());
   const puma560_control::Vec q_dot = puma560_control::velocities(context.joints());
   if (part == 0U) {  // model part: M^, N^ (mass_model kDiagonal, nonlinear_model kNone, every 10 ticks)
-    dynamics_.update(q, q_dot);
+    dynamics_.update(model_.at(q), q_dot);
     return rtgen_rt::StepResult::kRunning;
   }
   const double t = context.seconds_since_start();
   static_cast<void>(read_force(context, kForceSensor, force_));  // held when the read fails
   rtgen_rt::control::Pose pose{};
   puma560_control::Jac jac{};
-  puma560_control::tool_frame(q, pose, jac);
+  puma560_control::tool_frame(model_.at(q), pose, jac);
   puma560_control::Vec tau{};
   // Eqs. 17-25, e (16), CONT.NEW (31).
   static_cast<void>(law_.step(dynamics_, q, q_dot, pose, jac, force_, tau));
@@ -413,7 +420,7 @@ rtgen_rt::StepResult FollowContourControl::step(std::uint16_t part, rtgen_rt::Ac
   // plans/contour45/tasks.yaml:85:11: watchdog -> WATCHDOG (error condition)
   context.publish(rtgen_rt::index_of(Condition::WATCHDOG), t > 10.0);
   // plans/contour45/tasks.yaml:86:11: singularity -> JACOBIAN (observer type 1)
-  context.publish(rtgen_rt::index_of(Condition::JACOBIAN), std::fabs(puma560_control::jacobian_determinant(q)) < 0.001);
+  context.publish(rtgen_rt::index_of(Condition::JACOBIAN), std::fabs(puma560_control::jacobian_determinant(model_.at(q))) < 0.001);
   // plans/contour45/tasks.yaml:87:11: joint_limits -> JOINT_LIMIT (observer type 2)
   context.publish(rtgen_rt::index_of(Condition::JOINT_LIMIT), puma560_control::limit_distance(q) < 0.05);
   // plans/contour45/tasks.yaml:88:11: back_to_initial -> BACK_TO_INITIAL (post-condition)
@@ -446,13 +453,13 @@ void RetractControl::start(rtgen_rt::ActivityContext& context) {
   const puma560_control::Vec q = puma560_control::positions(context.joints());
   const puma560_control::Vec q_dot = puma560_control::velocities(context.joints());
   puma560_control::Jac jac{};
-  puma560_control::tool_frame(q, start_pose_, jac);
+  puma560_control::tool_frame(model_.at(q), start_pose_, jac);
   trajectory_.configure(start_pose_, goal_pose(), kDuration);
   const double period_s = static_cast<double>(context.base_period_ns()) * 1.0e-9 * static_cast<double>(kPeriod);
   law_ = rtgen_rt::control::TaskSpaceNewton<puma560_control::kDof>(rtgen_rt::control::TaskSpaceNewtonConfig{
       kGains, kTaskSpaceDamping, period_s, rtgen_rt::control::JdotModel::kBackwardDifference});
   law_.reset();
-  dynamics_.update(q, q_dot);
+  dynamics_.update(model_.at(q), q_dot);
   left_home_ = false;
   context.publish(rtgen_rt::index_of(Condition::R1Retracted), false);  // plans/contour45/tasks.yaml:109:11
 }
@@ -461,7 +468,7 @@ rtgen_rt::StepResult RetractControl::step(std::uint16_t part, rtgen_rt::Activity
   const puma560_control::Vec q = puma560_control::positions(context.joints());
   const puma560_control::Vec q_dot = puma560_control::velocities(context.joints());
   if (part == 0U) {  // model part: M^, N^ (mass_model kConstant, nonlinear_model kGravity, every 1 ticks)
-    dynamics_.update(q, q_dot);
+    dynamics_.update(model_.at(q), q_dot);
     return rtgen_rt::StepResult::kRunning;
   }
   const double t = context.seconds_since_start();
@@ -469,7 +476,7 @@ rtgen_rt::StepResult RetractControl::step(std::uint16_t part, rtgen_rt::Activity
   trajectory_.sample(t, reference);
   rtgen_rt::control::Pose pose{};
   puma560_control::Jac jac{};
-  puma560_control::tool_frame(q, pose, jac);
+  puma560_control::tool_frame(model_.at(q), pose, jac);
   rtgen_rt::control::PoseTaskError<puma560_control::kDof> error{};
   rtgen_rt::control::se3_tracking_error(pose, jac, q_dot, reference, error);
   puma560_control::Vec tau{};

@@ -2,6 +2,7 @@
 #include "control_kinds_control.hpp"
 
 #include <cmath>
+#include <cstring>
 
 namespace rtgen_app_control_kinds {
 
@@ -17,11 +18,27 @@ rtgen_robot_puma560::JointVector to_model(const Vec& x) noexcept {
   return out;
 }
 
+void gravity_at(const rtgen_robot_puma560::Configuration& cfg, Vec& g) noexcept {
+  rtgen_robot_puma560::JointVector out{};
+  rtgen_robot_puma560::gravity_torque(cfg, out);
+  for (std::uint32_t i = 0U; i < kDof; ++i) {
+    g.v[i] = out.v[i];
+  }
+}
+
 }  // namespace
 
-void Dynamics::update(const Vec& q, const Vec& q_dot) noexcept {
-  rtgen_robot_puma560::Configuration cfg{};
-  rtgen_robot_puma560::make_configuration(to_model(q), cfg);
+const rtgen_robot_puma560::Configuration& ModelCache::at(const Vec& q) noexcept {
+  // Bit for bit (0.0 and -0.0 differ, a NaN equals itself): the result is always
+  // make_configuration(q)'s.
+  if (!valid_ || (std::memcmp(cfg_.q.v, q.v, sizeof(cfg_.q.v)) != 0)) {
+    rtgen_robot_puma560::make_configuration(to_model(q), cfg_);
+    valid_ = true;
+  }
+  return cfg_;
+}
+
+void Dynamics::update(const rtgen_robot_puma560::Configuration& cfg, const Vec& q_dot) noexcept {
   if (mass_model_ == MassModel::kFull) {
     rtgen_robot_puma560::mass_matrix(cfg, mass_);
   } else if (mass_model_ == MassModel::kDiagonal) {
@@ -55,21 +72,15 @@ void Dynamics::operator()(const Vec& q, const Vec& q_dot, const Vec& qdd, Vec& t
   }
 }
 
-void Gravity::operator()(const Vec& q, Vec& g) const noexcept {
-  rtgen_robot_puma560::Configuration cfg{};
-  rtgen_robot_puma560::make_configuration(to_model(q), cfg);
-  rtgen_robot_puma560::JointVector out{};
-  rtgen_robot_puma560::gravity_torque(cfg, out);
-  for (std::uint32_t i = 0U; i < kDof; ++i) {
-    g.v[i] = out.v[i];
-  }
-}
+void Gravity::operator()(const Vec& q, Vec& g) const noexcept { gravity_at(model.at(q), g); }
 
 void GravityHold::add_bias(rtgen_rt::ResourceId resource, const rtgen_rt::JointState& measured, double* torque,
                            std::uint8_t axis_count) const {
   static_cast<void>(resource);
+  rtgen_robot_puma560::Configuration cfg{};
+  rtgen_robot_puma560::make_configuration(to_model(positions(measured)), cfg);
   Vec g{};
-  Gravity{}(positions(measured), g);
+  gravity_at(cfg, g);
   for (std::uint32_t i = 0U; (i < kDof) && (i < axis_count); ++i) {
     torque[i] += g.v[i];
   }
@@ -91,9 +102,7 @@ Vec velocities(const rtgen_rt::JointState& state) noexcept {
   return out;
 }
 
-void tool_frame(const Vec& q, rtgen_rt::control::Pose& pose, Jac& jac) noexcept {
-  rtgen_robot_puma560::Configuration cfg{};
-  rtgen_robot_puma560::make_configuration(to_model(q), cfg);
+void tool_frame(const rtgen_robot_puma560::Configuration& cfg, rtgen_rt::control::Pose& pose, Jac& jac) noexcept {
   rtgen_robot_puma560::Frame frame{};
   rtgen_robot_puma560::end_effector_pose(cfg, frame);
   rtgen_robot_puma560::Jacobian mj{};
@@ -122,9 +131,7 @@ double limit_distance(const Vec& q) noexcept {
   return nearest;
 }
 
-double jacobian_determinant(const Vec& q) noexcept {
-  rtgen_robot_puma560::Configuration cfg{};
-  rtgen_robot_puma560::make_configuration(to_model(q), cfg);
+double jacobian_determinant(const rtgen_robot_puma560::Configuration& cfg) noexcept {
   rtgen_robot_puma560::Jacobian jac{};
   rtgen_robot_puma560::jacobian(cfg, jac);
   return rtgen_robot_puma560::jacobian_determinant(jac);
@@ -153,8 +160,8 @@ void write_torque(rtgen_rt::ActivityContext& context, const Vec& tau) noexcept {
   for (std::uint32_t i = 0U; i < kDof; ++i) {
     const double limit = rtgen_robot_puma560::kEffortLimit[i];
     const double value = tau.v[i];
-    // A non-finite torque (a failed model evaluation) is sent as 0.
-    const double finite = (value == value) ? value : 0.0;
+    // A non-finite torque (a failed model evaluation: NaN or +-inf) is sent as 0.
+    const double finite = std::isfinite(value) ? value : 0.0;
     command.value[i] = (finite > limit) ? limit : ((finite < -limit) ? -limit : finite);
   }
   context.write_command(command);
@@ -263,7 +270,7 @@ void JointRefControl::start(rtgen_rt::ActivityContext& context) {
   const puma560_control::Vec q_dot = puma560_control::velocities(context.joints());
   start_q_ = q;
   trajectory_.reset(q);
-  dynamics_.update(q, q_dot);
+  dynamics_.update(model_.at(q), q_dot);
   left_home_ = false;
   context.publish(rtgen_rt::index_of(Condition::ArmAtGoal), false);  // tests/runtime/fixtures/control_kinds.yaml:29:11
 }
@@ -272,7 +279,7 @@ rtgen_rt::StepResult JointRefControl::step(std::uint16_t part, rtgen_rt::Activit
   const puma560_control::Vec q = puma560_control::positions(context.joints());
   const puma560_control::Vec q_dot = puma560_control::velocities(context.joints());
   if (part == 0U) {  // model part: M^, N^ (mass_model kFull, nonlinear_model kFull, every 1 ticks)
-    dynamics_.update(q, q_dot);
+    dynamics_.update(model_.at(q), q_dot);
     return rtgen_rt::StepResult::kRunning;
   }
   const double t = context.seconds_since_start();
@@ -283,7 +290,7 @@ rtgen_rt::StepResult JointRefControl::step(std::uint16_t part, rtgen_rt::Activit
   rtgen_rt::control::TaskError<puma560_control::kDof> error{};
   rtgen_rt::control::joint_tracking_error(q, q_dot, reference, error);
   puma560_control::Vec tau{};
-  puma560_control::Gravity gravity{};
+  puma560_control::Gravity gravity{model_};
   rtgen_rt::control::gradient_control(gravity, q, error, kGains, tau);
   puma560_control::write_torque(context, tau);
   // Monitors (tests/runtime/fixtures/control_kinds.yaml:21:3).
@@ -320,10 +327,10 @@ void PoseGradControl::start(rtgen_rt::ActivityContext& context) {
   const puma560_control::Vec q = puma560_control::positions(context.joints());
   const puma560_control::Vec q_dot = puma560_control::velocities(context.joints());
   puma560_control::Jac jac{};
-  puma560_control::tool_frame(q, start_pose_, jac);
+  puma560_control::tool_frame(model_.at(q), start_pose_, jac);
   trajectory_.configure(start_pose_, goal_pose(), kDuration);
   // CONT.GRA: no law state.
-  dynamics_.update(q, q_dot);
+  dynamics_.update(model_.at(q), q_dot);
   left_home_ = false;
   context.publish(rtgen_rt::index_of(Condition::ArmPose), false);  // tests/runtime/fixtures/control_kinds.yaml:40:11
 }
@@ -332,7 +339,7 @@ rtgen_rt::StepResult PoseGradControl::step(std::uint16_t part, rtgen_rt::Activit
   const puma560_control::Vec q = puma560_control::positions(context.joints());
   const puma560_control::Vec q_dot = puma560_control::velocities(context.joints());
   if (part == 0U) {  // model part: M^, N^ (mass_model kFull, nonlinear_model kFull, every 1 ticks)
-    dynamics_.update(q, q_dot);
+    dynamics_.update(model_.at(q), q_dot);
     return rtgen_rt::StepResult::kRunning;
   }
   const double t = context.seconds_since_start();
@@ -340,11 +347,11 @@ rtgen_rt::StepResult PoseGradControl::step(std::uint16_t part, rtgen_rt::Activit
   trajectory_.sample(t, reference);
   rtgen_rt::control::Pose pose{};
   puma560_control::Jac jac{};
-  puma560_control::tool_frame(q, pose, jac);
+  puma560_control::tool_frame(model_.at(q), pose, jac);
   rtgen_rt::control::PoseTaskError<puma560_control::kDof> error{};
   rtgen_rt::control::se3_tracking_error(pose, jac, q_dot, reference, error);
   puma560_control::Vec tau{};
-  puma560_control::Gravity{}(q, tau);
+  puma560_control::Gravity{model_}(q, tau);
   for (std::uint32_t c = 0U; c < puma560_control::kDof; ++c) {
     double sum = 0.0;
     for (std::uint32_t i = 0U; i < 6U; ++i) {
@@ -398,12 +405,12 @@ void RedGradControl::start(rtgen_rt::ActivityContext& context) {
   const puma560_control::Vec q_dot = puma560_control::velocities(context.joints());
   rtgen_rt::control::Pose pose{};
   puma560_control::Jac jac{};
-  puma560_control::tool_frame(q, pose, jac);
+  puma560_control::tool_frame(model_.at(q), pose, jac);
   start_position_ = pose.p;
   const rtgen_rt::control::Pose from{pose.p, rtgen_rt::control::Rotation::identity()};
   const rtgen_rt::control::Pose to{goal_position(), rtgen_rt::control::Rotation::identity()};
   trajectory_.configure(from, to, kDuration);
-  dynamics_.update(q, q_dot);
+  dynamics_.update(model_.at(q), q_dot);
   left_home_ = false;
   context.publish(rtgen_rt::index_of(Condition::ArmNear), false);  // tests/runtime/fixtures/control_kinds.yaml:51:11
 }
@@ -412,7 +419,7 @@ rtgen_rt::StepResult RedGradControl::step(std::uint16_t part, rtgen_rt::Activity
   const puma560_control::Vec q = puma560_control::positions(context.joints());
   const puma560_control::Vec q_dot = puma560_control::velocities(context.joints());
   if (part == 0U) {  // model part: M^, N^ (mass_model kDiagonal, nonlinear_model kNone, every 1 ticks)
-    dynamics_.update(q, q_dot);
+    dynamics_.update(model_.at(q), q_dot);
     return rtgen_rt::StepResult::kRunning;
   }
   const double t = context.seconds_since_start();
@@ -420,7 +427,7 @@ rtgen_rt::StepResult RedGradControl::step(std::uint16_t part, rtgen_rt::Activity
   trajectory_.sample(t, reference);
   rtgen_rt::control::Pose pose{};
   puma560_control::Jac jac{};
-  puma560_control::tool_frame(q, pose, jac);
+  puma560_control::tool_frame(model_.at(q), pose, jac);
   rtgen_rt::control::Mat<3U, puma560_control::kDof> w{};
   rtgen_rt::control::Vec3 e1{};
   rtgen_rt::control::Vec3 de1_dt{};
@@ -444,7 +451,7 @@ rtgen_rt::StepResult RedGradControl::step(std::uint16_t part, rtgen_rt::Activity
   static_cast<void>(rtgen_rt::control::redundant_task_error(w, e1, de1_dt, d2e1_dt2, grad, kAlpha, q_dot, error,
                                                             desired.acceleration));
   puma560_control::Vec tau{};
-  puma560_control::Gravity gravity{};
+  puma560_control::Gravity gravity{model_};
   rtgen_rt::control::gradient_control(gravity, q, error, kGains, tau);
   puma560_control::write_torque(context, tau);
   // Monitors (tests/runtime/fixtures/control_kinds.yaml:41:3).
@@ -483,7 +490,7 @@ void JointNoPostControl::start(rtgen_rt::ActivityContext& context) {
   const puma560_control::Vec q_dot = puma560_control::velocities(context.joints());
   start_q_ = q;
   trajectory_.configure(q, goal(), kDuration);
-  dynamics_.update(q, q_dot);
+  dynamics_.update(model_.at(q), q_dot);
   left_home_ = false;
   context.publish(rtgen_rt::index_of(Condition::ArmTimeout), false);  // tests/runtime/fixtures/control_kinds.yaml:66:11
   context.publish(rtgen_rt::index_of(Condition::ArmLimit), false);  // tests/runtime/fixtures/control_kinds.yaml:67:11
@@ -496,7 +503,7 @@ rtgen_rt::StepResult JointNoPostControl::step(std::uint16_t part, rtgen_rt::Acti
   const puma560_control::Vec q = puma560_control::positions(context.joints());
   const puma560_control::Vec q_dot = puma560_control::velocities(context.joints());
   if (part == 0U) {  // model part: M^, N^ (mass_model kFull, nonlinear_model kFull, every 4 ticks)
-    dynamics_.update(q, q_dot);
+    dynamics_.update(model_.at(q), q_dot);
     return rtgen_rt::StepResult::kRunning;
   }
   const double t = context.seconds_since_start();
@@ -517,7 +524,7 @@ rtgen_rt::StepResult JointNoPostControl::step(std::uint16_t part, rtgen_rt::Acti
   // tests/runtime/fixtures/control_kinds.yaml:67:11: joint_limits -> ArmLimit (observer type 2)
   context.publish(rtgen_rt::index_of(Condition::ArmLimit), puma560_control::limit_distance(q) < 0.05);
   // tests/runtime/fixtures/control_kinds.yaml:68:11: singularity -> ArmSingular (observer type 2)
-  context.publish(rtgen_rt::index_of(Condition::ArmSingular), std::fabs(puma560_control::jacobian_determinant(q)) < 0.001);
+  context.publish(rtgen_rt::index_of(Condition::ArmSingular), std::fabs(puma560_control::jacobian_determinant(model_.at(q))) < 0.001);
   // tests/runtime/fixtures/control_kinds.yaml:69:11: back_to_initial -> ArmHome (observer type 2)
   context.publish(rtgen_rt::index_of(Condition::ArmHome), left_home_ && (home_norm < 0.01));
   // force_threshold: the task binds no force_sensor; never raised.

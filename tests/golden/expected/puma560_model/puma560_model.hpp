@@ -19,7 +19,7 @@
 // Every function takes the Configuration made once per step by make_configuration()
 // (the sines and cosines of the joint angles), writes only its output argument
 // (which must not alias an input), and is straight-line code: no heap, no
-// exceptions, no loops, no recursion. The operation counts are those of the
+// exceptions (every function is noexcept), no loops, no recursion. The operation counts are those of the
 // emitted code.
 #ifndef RTGEN_GENERATED_PUMA560_MODEL_HPP_
 #define RTGEN_GENERATED_PUMA560_MODEL_HPP_
@@ -78,48 +78,48 @@ struct Configuration {
 };
 
 /// Fills `cfg` from the joint positions q (rad or m): 6 sine/cosine pairs.
-void make_configuration(const JointVector& q, Configuration& cfg);
+void make_configuration(const JointVector& q, Configuration& cfg) noexcept;
 
 /// Every link frame in the base frame. 64 multiplications, 34 additions.
-void link_frames(const Configuration& cfg, LinkFrames& frames);
+void link_frames(const Configuration& cfg, LinkFrames& frames) noexcept;
 
 /// The end-effector frame (frame 6) in the base frame. 64 multiplications, 33 additions.
-void end_effector_pose(const Configuration& cfg, Frame& pose);
+void end_effector_pose(const Configuration& cfg, Frame& pose) noexcept;
 
 /// The geometric Jacobian in the base frame at the end-effector origin. 54 multiplications, 30 additions.
-void jacobian(const Configuration& cfg, Jacobian& jac);
+void jacobian(const Configuration& cfg, Jacobian& jac) noexcept;
 
 /// det J, for J made by jacobian() (6 joints: J is square); the entries that are
 /// structurally constant are not read. 18 multiplications, 8 additions.
-double jacobian_determinant(const Jacobian& jac);
+double jacobian_determinant(const Jacobian& jac) noexcept;
 
 /// Gravity torque g(q). 90 multiplications, 51 additions.
-void gravity_torque(const Configuration& cfg, JointVector& grav);
+void gravity_torque(const Configuration& cfg, JointVector& grav) noexcept;
 
 /// Joint-space mass matrix M(q), with reflected motor inertia; symmetric. 287 multiplications, 186 additions.
-void mass_matrix(const Configuration& cfg, JointMatrix& mass);
+void mass_matrix(const Configuration& cfg, JointMatrix& mass) noexcept;
 
 /// The diagonal of M(q) (the "diagonal" model of MOD.DYN.KE). 261 multiplications, 171 additions.
-void mass_matrix_diagonal(const Configuration& cfg, JointVector& diag);
+void mass_matrix_diagonal(const Configuration& cfg, JointVector& diag) noexcept;
 
 /// M at kNominalConfiguration, folded at generation time (the "constant" model of
 /// MOD.DYN.KE).
-void mass_matrix_nominal(JointMatrix& mass);
+void mass_matrix_nominal(JointMatrix& mass) noexcept;
 
 /// Coriolis and centrifugal torque C(q, qd) qd. 245 multiplications, 164 additions.
-void coriolis_torque(const Configuration& cfg, const JointVector& qd, JointVector& cor);
+void coriolis_torque(const Configuration& cfg, const JointVector& qd, JointVector& cor) noexcept;
 
 /// N(q, qd) = C(q, qd) qd + g(q) (the "full" model of MOD.DYN.ETC). 245 multiplications, 166 additions.
-void nonlinear_torque(const Configuration& cfg, const JointVector& qd, JointVector& nle);
+void nonlinear_torque(const Configuration& cfg, const JointVector& qd, JointVector& nle) noexcept;
 
 /// Inverse dynamics by RNEA: tau = M(q) qdd + C(q, qd) qd + g(q), without forming M.
 /// 266 multiplications, 193 additions.
-void inverse_dynamics(const Configuration& cfg, const JointVector& qd, const JointVector& qdd, JointVector& tau);
+void inverse_dynamics(const Configuration& cfg, const JointVector& qd, const JointVector& qdd, JointVector& tau) noexcept;
 
 /// Joint-side friction torque the actuators must overcome at velocity qd:
 /// gear_ratio^2 * viscous_friction * qd + |gear_ratio| * coulomb_friction * sign(qd)
 /// (sign(0) = 0); zero for a joint without actuator data.
-void friction_torque(const JointVector& qd, JointVector& tau_f);
+void friction_torque(const JointVector& qd, JointVector& tau_f) noexcept;
 
 }  // namespace rtgen_robot_puma560
 
