@@ -90,7 +90,7 @@ TEST(ControlCodegen, OneConfigurationPerTickThroughTheModelCache) {
   ASSERT_EQ(build_cell43(dir, true).status, kExitOk);
   const std::string hpp = testing::read_text(dir + "/cell43_par_control.hpp");
   const std::string cpp = testing::read_text(dir + "/cell43_par_control.cpp");
-  EXPECT_EQ(count_of(cpp, "make_configuration("), 2U);  // ModelCache::at, GravityHold::add_bias
+  EXPECT_EQ(count_of(cpp, "::make_configuration(to_model("), 2U);  // ModelCache::at, GravityHold::add_bias
   EXPECT_NE(cpp.find("const rtgen_robot_puma560::Configuration& ModelCache::at(const Vec& q) noexcept {"),
             std::string::npos);
   // Every law's model part and tool frame read the cache; each arm class owns one.

@@ -70,12 +70,18 @@ struct Flange {
   double jac[6][6];
 };
 
-/// Position, linear velocity and Jacobian of the flange (the generated model).
-Flange flange(const Vec6& q, const Vec6& qd) {
+/// The generated model's configuration at q.
+model::Configuration configuration_of(const Vec6& q) {
   model::JointVector mq{};
   for (unsigned i = 0; i < 6; ++i) mq.v[i] = q.v[i];
   model::Configuration cfg{};
   model::make_configuration(mq, cfg);
+  return cfg;
+}
+
+/// Position, linear velocity and Jacobian of the flange (the generated model).
+Flange flange(const Vec6& q, const Vec6& qd) {
+  const model::Configuration cfg = configuration_of(q);
   model::Frame frame{};
   model::end_effector_pose(cfg, frame);
   model::Jacobian jac{};
@@ -411,11 +417,8 @@ TEST(GeneratedControl, NonFiniteTorquesAreSentAsZero) {
 
 // ModelCache (templates/control_robot.cpp.tpl): one configuration per q, made again
 // when a helper asks for another q, and always the one make_configuration gives.
-void expect_configuration_of(const rtgen_robot_puma560::Configuration& cfg, const app::puma560_control::Vec& q) {
-  model::JointVector mq{};
-  for (unsigned i = 0; i < 6; ++i) mq.v[i] = q.v[i];
-  model::Configuration expected{};
-  model::make_configuration(mq, expected);
+void expect_configuration_of(const model::Configuration& cfg, const app::puma560_control::Vec& q) {
+  const model::Configuration expected = configuration_of(q);
   for (unsigned i = 0; i < 6; ++i) {
     EXPECT_EQ(cfg.q.v[i], expected.q.v[i]) << i;
     EXPECT_EQ(cfg.sin_theta[i], expected.sin_theta[i]) << i;
@@ -435,12 +438,8 @@ TEST(GeneratedControl, ModelCacheFollowsTheAskedConfiguration) {
   // g(q) through the cache, for a q the cache does not hold yet.
   app::puma560_control::Vec g{};
   app::puma560_control::Gravity{cache}(q2, g);
-  model::JointVector mq{};
-  for (unsigned i = 0; i < 6; ++i) mq.v[i] = q2.v[i];
-  model::Configuration cfg{};
-  model::make_configuration(mq, cfg);
   model::JointVector expected{};
-  model::gravity_torque(cfg, expected);
+  model::gravity_torque(configuration_of(q2), expected);
   for (unsigned i = 0; i < 6; ++i) EXPECT_EQ(g.v[i], expected.v[i]) << i;
   expect_configuration_of(cache.at(q2), q2);
 }
