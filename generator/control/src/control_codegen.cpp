@@ -107,10 +107,10 @@ std::optional<std::vector<GeneratedFile>> control_to_cpp(const TaskModel& tasks,
   std::string classes_hpp, classes_cpp;
   for (const TaskSpec& task : tasks.tasks) {
     if (!task.control || !has_exec_for(task, program)) continue;
-    const TaskEmitter& emitter = task_emitter(task.control->task_function.kind);
+    const TaskEmitter emitter = task_emitter(task.control->task_function.kind);
     const TemplateValues v = task_values(task, emitter, context);
     classes_hpp += render_template(get_template("control_task.hpp.tpl"), v);
-    classes_cpp += render_template(get_template(emitter.cpp_template()), v);
+    classes_cpp += render_template(get_template(emitter.cpp_template), v);
   }
   const ApplicationNames names{options.app, cpp_identifier(options.app), "rtgen_app_" + cpp_identifier(options.app),
                                generated_banner(options.provenance)};

@@ -8,22 +8,12 @@
 #include "task_emitter.hpp"
 
 namespace rtgen {
-namespace {
 
-class ConveyorTaskEmitter final : public TaskEmitter {
- public:
-  const char* cpp_template() const override { return "control_conveyor.cpp.tpl"; }
-
-  void emit(const TaskSpec& task, const ControlContext& context, TaskEmission& out) const override {
-    const TaskFunctionSpec& tf = task.control->task_function;
-    out.summary += ", velocity " + double_literal(tf.speed) + " m/s; ends by its post-conditions.";
-    out.members += render_lines("control_conveyor_parts.cpp.tpl", "members",
-                                {{"SPEED", double_literal(tf.speed)}, {"TF_LOCATION", context.location(tf.range)}});
-  }
-};
-
-}  // namespace
-
-const TaskEmitter& conveyor_task_emitter() { return emitter_instance<ConveyorTaskEmitter>(); }
+void emit_conveyor_task(const TaskSpec& task, const ControlContext& context, TaskEmission& out) {
+  const std::string speed = double_literal(task.control->task_function.speed);
+  out.summary += ", velocity " + speed + " m/s; ends by its post-conditions.";
+  out.members += render_lines("control_conveyor_parts.cpp.tpl", "members",
+                              {{"SPEED", speed}, {"TF_LOCATION", context.location(task.control->task_function.range)}});
+}
 
 }  // namespace rtgen

@@ -8,25 +8,16 @@
 #include "task_emitter.hpp"
 
 namespace rtgen {
-namespace {
 
-class DiscreteTaskEmitter final : public TaskEmitter {
- public:
-  const char* cpp_template() const override { return "control_discrete.cpp.tpl"; }
-
-  void emit(const TaskSpec& task, const ControlContext& context, TaskEmission& out) const override {
-    const TaskFunctionSpec& tf = task.control->task_function;
-    const bool one = tf.action == "open" || tf.action == "unlock";
-    out.values["ACTION"] = tf.action;
-    out.summary += ", " + tf.action + "; ends kDiscreteSettleSeconds after its start.";
-    out.members += render_lines(
-        "control_discrete_parts.cpp.tpl", "members",
-        {{"SETPOINT", one ? "1.0" : "0.0"}, {"ACTION", tf.action}, {"TF_LOCATION", context.location(tf.range)}});
-  }
-};
-
-}  // namespace
-
-const TaskEmitter& discrete_task_emitter() { return emitter_instance<DiscreteTaskEmitter>(); }
+void emit_discrete_task(const TaskSpec& task, const ControlContext& context, TaskEmission& out) {
+  const TaskFunctionSpec& tf = task.control->task_function;
+  const bool one = tf.action == "open" || tf.action == "unlock";
+  out.values["ACTION"] = tf.action;
+  out.summary += ", " + tf.action + "; ends kDiscreteSettleSeconds after its start.";
+  out.members += render_lines("control_discrete_parts.cpp.tpl", "members",
+                              {{"SETPOINT", one ? "1.0" : "0.0"},
+                               {"ACTION", tf.action},
+                               {"TF_LOCATION", context.location(tf.range)}});
+}
 
 }  // namespace rtgen

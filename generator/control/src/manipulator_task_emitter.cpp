@@ -61,9 +61,9 @@ void pose_values(const TaskFunctionSpec& tf, const ControlContext& context, Temp
 
 }  // namespace
 
-void ManipulatorTaskEmitter::emit(const TaskSpec& task, const ControlContext& context, TaskEmission& out) const {
+ManipulatorLaw begin_manipulator_task(const TaskSpec& task, const ControlContext& context, const ManipulatorKind& kind,
+                                      TaskEmission& out) {
   const ControlSpec& c = *task.control;
-  const TaskFunctionSpec& tf = c.task_function;
   const RobotModel& robot = *context.robot_of(task);
   const ManipulatorLaw m{robot, arm_namespace(robot), c.law ? *c.law : LawSpec{},
                          c.trajectory ? *c.trajectory : TrajectorySpec{}, !c.law || c.law->kind == LawKind::Newton};
@@ -73,19 +73,23 @@ void ManipulatorTaskEmitter::emit(const TaskSpec& task, const ControlContext& co
   v["NONLINEAR"] = nonlinear_name(m.law.nonlinear_model);
   v["MODEL_TEXT"] = "mass_model " + v["MASS"] + ", nonlinear_model " + v["NONLINEAR"] + ", every " +
                     std::to_string(m.law.model_period) + " ticks";
-  out.summary += " (" + robot.name + "), " + motion_text(tf, m.trajectory) + ", " +
-                 (m.newton ? "CONT.NEW" : "CONT.GRA") + "; " +
-                 (task.post.empty() ? ending_text() : std::string("ends by its post-conditions."));
-  if (has_duration()) {
+  out.summary += " (" + robot.name + "), " + kind.motion + ", " + (m.newton ? "CONT.NEW" : "CONT.GRA") + "; " +
+                 (task.post.empty() ? kind.ending : "ends by its post-conditions.");
+  if (kind.has_duration) {
     out.members += render_lines(kParts, "duration", {{"DURATION", double_literal(m.trajectory.duration)}});
   }
-  const double tol = monitor_threshold(task, tolerance_monitor());
+  const double tol = monitor_threshold(task, kind.tolerance);
   out.members += render_lines(kParts, "target_tolerance",
                               {{"TOLERANCE", tol > 0.0 ? double_literal(tol) : "kDefaultTargetTolerance"}});
-  out.members += gains_members(m, task_rows(robot), context);
+  out.members += gains_members(m, kind.gain_rows, context);
   v["DONE"] = render_section(kParts, task.post.empty() ? "done_when_reached" : "done_by_post");
-  pose_values(tf, context, v);
-  emit_law(task, m, context, out);
+  pose_values(c.task_function, context, v);
+  return m;
+}
+
+void end_manipulator_task(const TaskSpec& task, const ControlContext& context, const ManipulatorLaw& m,
+                          TaskEmission& out) {
+  const ControlSpec& c = *task.control;
   out.members += render_lines(kParts, "left_home_member", {{"ARM", m.arm}});
   if (!c.force_sensor.empty()) {
     out.members += render_lines(kParts, "force_sensor_members",
@@ -95,23 +99,10 @@ void ManipulatorTaskEmitter::emit(const TaskSpec& task, const ControlContext& co
   }
 }
 
-std::size_t ManipulatorTaskEmitter::task_rows(const RobotModel& robot) const {
-  static_cast<void>(robot);
-  return 6;
-}
-
-std::string ManipulatorTaskEmitter::motion_text(const TaskFunctionSpec& tf, const TrajectorySpec& trajectory) const {
-  static_cast<void>(tf);
+std::string trajectory_motion(const ControlSpec& control) {
+  const TrajectorySpec trajectory = control.trajectory ? *control.trajectory : TrajectorySpec{};
   if (trajectory.kind == TrajectoryKind::Quintic) return "quintic " + double_literal(trajectory.duration) + " s";
   return "reference model";
 }
-
-std::string ManipulatorTaskEmitter::ending_text() const {
-  return "reports its termination when its target is reached.";
-}
-
-MonitorKind ManipulatorTaskEmitter::tolerance_monitor() const { return MonitorKind::TargetReached; }
-
-bool ManipulatorTaskEmitter::has_duration() const { return true; }
 
 }  // namespace rtgen

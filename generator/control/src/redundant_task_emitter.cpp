@@ -9,30 +9,19 @@
 #include "task_emitter.hpp"
 
 namespace rtgen {
-namespace {
 
-constexpr const char* kParts = "control_redundant_parts.cpp.tpl";
-
-class RedundantTaskEmitter final : public ManipulatorTaskEmitter {
- public:
-  const char* cpp_template() const override { return "control_redundant.cpp.tpl"; }
-
- protected:
-  void emit_law(const TaskSpec& task, const ManipulatorLaw& m, const ControlContext& context,
-                TaskEmission& out) const override {
-    static_cast<void>(context);
-    const TaskFunctionSpec& tf = task.control->task_function;
-    TemplateValues& v = out.values;
-    const TemplateValues arm = {{"ARM", m.arm}};
-    out.members += render_lines(kParts, "members", {{"ARM", m.arm}, {"ALPHA", double_literal(tf.alpha)}});
-    v["GRADIENT"] = render_section(kParts, tf.joint_limit_cost ? "joint_limit_gradient" : "no_gradient", arm);
-    v["LAW_STEP"] = m.newton ? render_section("control_task_parts.cpp.tpl", "newton_step", {{"REFERENCE", "desired"}})
-                             : render_section("control_task_parts.cpp.tpl", "gradient_step", arm);
-  }
-};
-
-}  // namespace
-
-const TaskEmitter& redundant_task_emitter() { return emitter_instance<RedundantTaskEmitter>(); }
+void emit_redundant_task(const TaskSpec& task, const ControlContext& context, TaskEmission& out) {
+  const TaskFunctionSpec& tf = task.control->task_function;
+  const ManipulatorLaw m = begin_manipulator_task(task, context, {.motion = trajectory_motion(*task.control)}, out);
+  out.members += render_lines("control_redundant_parts.cpp.tpl", "members",
+                              {{"ARM", m.arm}, {"ALPHA", double_literal(tf.alpha)}});
+  out.values["GRADIENT"] = render_section("control_redundant_parts.cpp.tpl",
+                                          tf.joint_limit_cost ? "joint_limit_gradient" : "no_gradient",
+                                          {{"ARM", m.arm}});
+  out.values["LAW_STEP"] = m.newton ? render_section("control_task_parts.cpp.tpl", "newton_step",
+                                                     {{"REFERENCE", "desired"}})
+                                    : render_section("control_task_parts.cpp.tpl", "gradient_step", {{"ARM", m.arm}});
+  end_manipulator_task(task, context, m, out);
+}
 
 }  // namespace rtgen

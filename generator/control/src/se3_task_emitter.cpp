@@ -8,31 +8,17 @@
 #include "task_emitter.hpp"
 
 namespace rtgen {
-namespace {
 
-constexpr const char* kParts = "control_se3_parts.cpp.tpl";
-
-class Se3TaskEmitter final : public ManipulatorTaskEmitter {
- public:
-  const char* cpp_template() const override { return "control_se3.cpp.tpl"; }
-
- protected:
-  void emit_law(const TaskSpec& task, const ManipulatorLaw& m, const ControlContext& context,
-                TaskEmission& out) const override {
-    static_cast<void>(task);
-    static_cast<void>(context);
-    TemplateValues& v = out.values;
-    const TemplateValues arm = {{"ARM", m.arm}};
-    v["LAW_INIT"] = m.newton ? render_section(kParts, "newton_init") + "\n      " : "";
-    v["LAW_START"] = render_section(kParts, m.newton ? "newton_start" : "gradient_start", arm);
-    v["LAW_STEP"] = render_section(kParts, m.newton ? "newton_step" : "gradient_step", arm);
-    const std::string law_member = m.newton ? render_lines(kParts, "newton_member", arm) : "";
-    out.members += render_lines(kParts, "members", {{"ARM", m.arm}, {"LAW_MEMBER", law_member}});
-  }
-};
-
-}  // namespace
-
-const TaskEmitter& se3_task_emitter() { return emitter_instance<Se3TaskEmitter>(); }
+void emit_se3_task(const TaskSpec& task, const ControlContext& context, TaskEmission& out) {
+  constexpr const char* parts = "control_se3_parts.cpp.tpl";
+  const ManipulatorLaw m = begin_manipulator_task(task, context, {.motion = trajectory_motion(*task.control)}, out);
+  const TemplateValues arm = {{"ARM", m.arm}};
+  out.values["LAW_INIT"] = m.newton ? render_section(parts, "newton_init") + "\n      " : "";
+  out.values["LAW_START"] = render_section(parts, m.newton ? "newton_start" : "gradient_start", arm);
+  out.values["LAW_STEP"] = render_section(parts, m.newton ? "newton_step" : "gradient_step", arm);
+  const std::string law_member = m.newton ? render_lines(parts, "newton_member", arm) : "";
+  out.members += render_lines(parts, "members", {{"ARM", m.arm}, {"LAW_MEMBER", law_member}});
+  end_manipulator_task(task, context, m, out);
+}
 
 }  // namespace rtgen

@@ -5,20 +5,14 @@
 
 namespace rtgen {
 
-const TaskEmitter& task_emitter(TaskFunctionKind kind) {
+TaskEmitter task_emitter(TaskFunctionKind kind) {
   switch (kind) {
-    case TaskFunctionKind::JointTracking:
-      return joint_task_emitter();
-    case TaskFunctionKind::Se3Tracking:
-      return se3_task_emitter();
-    case TaskFunctionKind::Redundant:
-      return redundant_task_emitter();
-    case TaskFunctionKind::ContourFollowing:
-      return contour_task_emitter();
-    case TaskFunctionKind::Conveyor:
-      return conveyor_task_emitter();
-    default:
-      return discrete_task_emitter();
+    case TaskFunctionKind::JointTracking: return {"control_joint.cpp.tpl", &emit_joint_task};
+    case TaskFunctionKind::Se3Tracking: return {"control_se3.cpp.tpl", &emit_se3_task};
+    case TaskFunctionKind::Redundant: return {"control_redundant.cpp.tpl", &emit_redundant_task};
+    case TaskFunctionKind::ContourFollowing: return {"control_contour.cpp.tpl", &emit_contour_task};
+    case TaskFunctionKind::Conveyor: return {"control_conveyor.cpp.tpl", &emit_conveyor_task};
+    default: return {"control_discrete.cpp.tpl", &emit_discrete_task};
   }
 }
 

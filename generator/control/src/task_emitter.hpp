@@ -25,34 +25,35 @@ struct TaskEmission {
   std::string summary;    ///< the class comment, "<kind> on <resource>" and what follows
 };
 
-class TaskEmitter {
- public:
-  virtual ~TaskEmitter() = default;
-  /// templates/<name> of the class's definitions.
-  virtual const char* cpp_template() const = 0;
-  /// Fills `out` for `task` (whose control section is of this emitter's kind).
-  virtual void emit(const TaskSpec& task, const ControlContext& context, TaskEmission& out) const = 0;
+/// The emitter of a task-function kind: templates/<cpp_template> holds the class's
+/// definitions, `emit` fills its placeholders, members and class comment.
+struct TaskEmitter {
+  const char* cpp_template;
+  void (*emit)(const TaskSpec& task, const ControlContext& context, TaskEmission& out);
 };
 
 /// The emitter of a kind (grippers and fixtures share the discrete one).
-const TaskEmitter& task_emitter(TaskFunctionKind kind);
+TaskEmitter task_emitter(TaskFunctionKind kind);
 
-const TaskEmitter& joint_task_emitter();
-const TaskEmitter& se3_task_emitter();
-const TaskEmitter& redundant_task_emitter();
-const TaskEmitter& contour_task_emitter();
-const TaskEmitter& conveyor_task_emitter();
-const TaskEmitter& discrete_task_emitter();
-
-/// The one instance of an emitter class (what the kinds' accessors return).
-template <class Emitter>
-const TaskEmitter& emitter_instance() {
-  static const Emitter emitter;
-  return emitter;
-}
+/// One per kind, each in <kind>_task_emitter.cpp.
+void emit_joint_task(const TaskSpec& task, const ControlContext& context, TaskEmission& out);
+void emit_se3_task(const TaskSpec& task, const ControlContext& context, TaskEmission& out);
+void emit_redundant_task(const TaskSpec& task, const ControlContext& context, TaskEmission& out);
+void emit_contour_task(const TaskSpec& task, const ControlContext& context, TaskEmission& out);
+void emit_conveyor_task(const TaskSpec& task, const ControlContext& context, TaskEmission& out);
+void emit_discrete_task(const TaskSpec& task, const ControlContext& context, TaskEmission& out);
 
 /// `kPeriod`, the first member of every control class.
 std::string period_member(const ControlSpec& control);
+
+/// What the four arm kinds differ in, for the part they share.
+struct ManipulatorKind {
+  std::size_t gain_rows = 6;  ///< rows of the task error and of the gains
+  bool has_duration = true;   ///< a trajectory of fixed length: kDuration
+  MonitorKind tolerance = MonitorKind::TargetReached;  ///< its threshold is kTargetTolerance
+  const char* ending = "reports its termination when its target is reached.";  ///< without post-conditions
+  std::string motion;         ///< what the task moves along (class comment)
+};
 
 /// The law of a manipulator task, as its kind's emitter sees it.
 struct ManipulatorLaw {
@@ -63,26 +64,15 @@ struct ManipulatorLaw {
   bool newton;  ///< CONT.NEW (else CONT.GRA)
 };
 
-/// joint_tracking, se3_tracking, redundant, contour_following: an arm in torque.
-class ManipulatorTaskEmitter : public TaskEmitter {
- public:
-  void emit(const TaskSpec& task, const ControlContext& context, TaskEmission& out) const final;
-
- protected:
-  /// The kind's own placeholders and members, between the shared ones.
-  virtual void emit_law(const TaskSpec& task, const ManipulatorLaw& law, const ControlContext& context,
-                        TaskEmission& out) const = 0;
-  /// Rows of the task error (the gains' size): 6 for a task in SE(3).
-  virtual std::size_t task_rows(const RobotModel& robot) const;
-  /// What the task moves along, for the class comment.
-  virtual std::string motion_text(const TaskFunctionSpec& tf, const TrajectorySpec& trajectory) const;
-  /// How a task without post-conditions ends, for the class comment.
-  virtual std::string ending_text() const;
-  /// The monitor whose threshold is kTargetTolerance.
-  virtual MonitorKind tolerance_monitor() const;
-  /// Whether the class has a kDuration (a trajectory of fixed length).
-  virtual bool has_duration() const;
-};
+/// The shared part before the kind's own (manipulator_task_emitter.cpp): gains,
+/// model settings, kDuration, kTargetTolerance, termination, goal pose.
+ManipulatorLaw begin_manipulator_task(const TaskSpec& task, const ControlContext& context, const ManipulatorKind& kind,
+                                      TaskEmission& out);
+/// The shared part after it: the model cache, left_home_, the force sensor.
+void end_manipulator_task(const TaskSpec& task, const ControlContext& context, const ManipulatorLaw& law,
+                          TaskEmission& out);
+/// "quintic <duration> s" or "reference model": the motion along the task's trajectory.
+std::string trajectory_motion(const ControlSpec& control);
 
 }  // namespace rtgen
 
