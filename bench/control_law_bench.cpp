@@ -11,6 +11,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -44,27 +45,29 @@ const std::vector<JointState>& states() {
   return all;
 }
 
+double torque0(const rtgen::bench::LawUnderTest& law) { return law.rig.slot.command.value[0]; }
+
 void BM_GeneratedLawTick(benchmark::State& state) {
-  rtgen::bench::LawUnderTest law;
+  const auto law = std::make_unique<rtgen::bench::LawUnderTest>();
   unsigned long tick = 1;
   for (auto _ : state) {
     const JointState& s = states()[tick & (kStates - 1)];
-    law.set_joints(s.q, s.qd);  // the machine's input processing (timed too, a copy)
-    rtgen::bench::generated_law_tick(law, tick);
-    benchmark::DoNotOptimize(law.torque0());
+    law->set_joints(s.q, s.qd);  // the machine's input processing (timed too, a copy)
+    rtgen::bench::generated_law_tick(*law, tick);
+    benchmark::DoNotOptimize(torque0(*law));
     ++tick;
   }
 }
 BENCHMARK(BM_GeneratedLawTick);
 
 int run_steps(long steps) {
-  rtgen::bench::LawUnderTest law;
+  const auto law = std::make_unique<rtgen::bench::LawUnderTest>();
   double sink = 0.0;
   for (long n = 1; n <= steps; ++n) {
     const JointState& s = states()[static_cast<std::size_t>(n) & (kStates - 1)];
-    law.set_joints(s.q, s.qd);
-    rtgen::bench::generated_law_tick(law, static_cast<unsigned long>(n));
-    sink += law.torque0();
+    law->set_joints(s.q, s.qd);
+    rtgen::bench::generated_law_tick(*law, static_cast<unsigned long>(n));
+    sink += torque0(*law);
   }
   std::printf("%ld law ticks, checksum %.17g\n", steps, sink);
   return 0;

@@ -138,7 +138,7 @@ function(rtgen_control_app)
 
   set(test rtgen_runtime_${ARG_TARGET}_codegen_tests)
   add_executable(${test} ${ARG_TEST})
-  target_include_directories(${test} PRIVATE control ${PROJECT_SOURCE_DIR}/tests/model ${orocos_kdl_INCLUDE_DIRS})
+  target_include_directories(${test} PRIVATE control support ${PROJECT_SOURCE_DIR}/tests/model ${orocos_kdl_INCLUDE_DIRS})
   target_link_libraries(${test} PRIVATE ${library} rtgen_generator ${orocos_kdl_LIBRARIES} Eigen3::Eigen GTest::gtest_main)
   target_compile_options(${test} PRIVATE ${RTGEN_GENERATOR_WARNINGS})
   target_compile_definitions(${test} PRIVATE RTGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

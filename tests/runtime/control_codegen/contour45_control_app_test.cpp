@@ -41,11 +41,8 @@
 
 #include "contour45_contour_application.hpp"
 #include "kdl_puma_plant.hpp"
-#include "rtgen_rt/activity_context.hpp"
-#include "rtgen_rt/condition_board.hpp"
-#include "rtgen_rt/exec_slot.hpp"
+#include "activity_rig.hpp"
 #include "rtgen_rt/memory_hal.hpp"
-#include "rtgen_rt/resource_table.hpp"
 
 namespace {
 
@@ -343,27 +340,16 @@ TEST(GeneratedControl, Contour45ForceThresholdAbortsOnASpike) {
 // ---- Non-finite values (templates/control.cpp.tpl read_force, control_robot.cpp.tpl
 // write_torque): a sensor sample or a torque that is NaN or +-inf is not used.
 
-// One activity's context over a MemoryHal, as the machine gives it.
+// One activity's context over a MemoryHal, as the machine gives it, on arm R1.
 struct ContextFixture {
-  rtgen_rt::MemoryHal<app::kResourceCount, 4U> hal;
-  rtgen_rt::ResourceSlot resource_slots[app::kResourceCount];
-  rtgen_rt::ResourceTable resources{resource_slots, app::kResourceCount};
-  rtgen_rt::ConditionCell cells[app::kConditionCount];
-  rtgen_rt::ConditionBoard conditions{cells, app::kConditionCount};
-  rtgen_rt::ActivityEnvironment environment{};
-  rtgen_rt::ExecSlot slot{};
   app::puma560_control::GravityHold hold;
+  rtgen_rt_test::ActivityRig<app::kResourceCount, app::kConditionCount> rig{
+      app::kResourceR1, app::puma560_control::resource_config(hold)};
+  rtgen_rt::MemoryHal<app::kResourceCount, 4U>& hal = rig.hal;
+  rtgen_rt::ExecSlot& slot = rig.slot;
 
-  ContextFixture() {
-    EXPECT_EQ(resources.configure(app::kResourceR1, app::puma560_control::resource_config(hold)),
-              rtgen_rt::ConfigError::kNone);
-    environment.hal = &hal;
-    environment.conditions = &conditions;
-    environment.resources = &resources;
-    environment.base_period_ns = 1000000U;
-    slot.resource = app::kResourceR1;
-  }
-  rtgen_rt::ActivityContext context() { return rtgen_rt::ActivityContext(environment, slot, 0U); }
+  ContextFixture() { EXPECT_TRUE(rig.configured); }
+  rtgen_rt::ActivityContext context() { return rig.context(); }
   void force(double fx, double fy, double fz) {
     hal.set_sensor(app::kSensorR1_force, 0U, fx);
     hal.set_sensor(app::kSensorR1_force, 1U, fy);
