@@ -5,11 +5,11 @@
 #
 #   scripts/update_golden.sh [CASE...]      (default: every case)
 #
-# Environment: RTGEN (default build/rtgen, built if missing).
+# Environment: RTGEN (default build/generator/rtgen, built if missing).
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 cd "$ROOT"
-RTGEN=${RTGEN:-$ROOT/build/rtgen}
+RTGEN=${RTGEN:-$ROOT/build/generator/rtgen}
 if [ ! -x "$RTGEN" ]; then
   cmake --build "$ROOT/build" --target rtgen
 fi

@@ -75,70 +75,70 @@ void reset(State& state) {
   state.reg[64] = false;
   state.reg[65] = false;
   state.reg[66] = true;
-  state.value[0] = false;
-  state.value[1] = false;
-  state.value[2] = false;
-  state.value[3] = false;
-  state.value[4] = false;
-  state.value[5] = false;
-  state.value[6] = false;
-  state.value[7] = false;
-  state.value[8] = false;
-  state.value[9] = false;
-  state.value[10] = false;
-  state.value[11] = false;
-  state.value[12] = false;
-  state.value[13] = false;
-  state.value[14] = false;
+  state.value[index_of(Condition::BeltAFree)] = false;
+  state.value[index_of(Condition::BeltATimeout)] = false;
+  state.value[index_of(Condition::RAholding)] = false;
+  state.value[index_of(Condition::RAtrackingError)] = false;
+  state.value[index_of(Condition::RAgripTimeout)] = false;
+  state.value[index_of(Condition::RAatLH)] = false;
+  state.value[index_of(Condition::LHempty)] = false;
+  state.value[index_of(Condition::RAatBeltA)] = false;
+  state.value[index_of(Condition::RBatLH)] = false;
+  state.value[index_of(Condition::RBtrackingError)] = false;
+  state.value[index_of(Condition::RBholding)] = false;
+  state.value[index_of(Condition::RBgripTimeout)] = false;
+  state.value[index_of(Condition::RBatInsertPlace)] = false;
+  state.value[index_of(Condition::RBinserted)] = false;
+  state.value[index_of(Condition::RBforceHigh)] = false;
 }
 
 
 void react(State& state, const Inputs& in, Outputs& out) {
   // Condition values: a new value replaces the last one.
-  if (in.value_present[0]) {
-    state.value[0] = in.value[0];
+  if (in.value_present[index_of(Condition::BeltAFree)]) {
+    state.value[index_of(Condition::BeltAFree)] = in.value[index_of(Condition::BeltAFree)];
   }
-  if (in.value_present[1]) {
-    state.value[1] = in.value[1];
+  if (in.value_present[index_of(Condition::BeltATimeout)]) {
+    state.value[index_of(Condition::BeltATimeout)] = in.value[index_of(Condition::BeltATimeout)];
   }
-  if (in.value_present[2]) {
-    state.value[2] = in.value[2];
+  if (in.value_present[index_of(Condition::RAholding)]) {
+    state.value[index_of(Condition::RAholding)] = in.value[index_of(Condition::RAholding)];
   }
-  if (in.value_present[3]) {
-    state.value[3] = in.value[3];
+  if (in.value_present[index_of(Condition::RAtrackingError)]) {
+    state.value[index_of(Condition::RAtrackingError)] = in.value[index_of(Condition::RAtrackingError)];
   }
-  if (in.value_present[4]) {
-    state.value[4] = in.value[4];
+  if (in.value_present[index_of(Condition::RAgripTimeout)]) {
+    state.value[index_of(Condition::RAgripTimeout)] = in.value[index_of(Condition::RAgripTimeout)];
   }
-  if (in.value_present[5]) {
-    state.value[5] = in.value[5];
+  if (in.value_present[index_of(Condition::RAatLH)]) {
+    state.value[index_of(Condition::RAatLH)] = in.value[index_of(Condition::RAatLH)];
   }
-  if (in.value_present[6]) {
-    state.value[6] = in.value[6];
+  if (in.value_present[index_of(Condition::LHempty)]) {
+    state.value[index_of(Condition::LHempty)] = in.value[index_of(Condition::LHempty)];
   }
-  if (in.value_present[7]) {
-    state.value[7] = in.value[7];
+  if (in.value_present[index_of(Condition::RAatBeltA)]) {
+    state.value[index_of(Condition::RAatBeltA)] = in.value[index_of(Condition::RAatBeltA)];
   }
-  if (in.value_present[8]) {
-    state.value[8] = in.value[8];
+  if (in.value_present[index_of(Condition::RBatLH)]) {
+    state.value[index_of(Condition::RBatLH)] = in.value[index_of(Condition::RBatLH)];
   }
-  if (in.value_present[9]) {
-    state.value[9] = in.value[9];
+  if (in.value_present[index_of(Condition::RBtrackingError)]) {
+    state.value[index_of(Condition::RBtrackingError)] = in.value[index_of(Condition::RBtrackingError)];
   }
-  if (in.value_present[10]) {
-    state.value[10] = in.value[10];
+  if (in.value_present[index_of(Condition::RBholding)]) {
+    state.value[index_of(Condition::RBholding)] = in.value[index_of(Condition::RBholding)];
   }
-  if (in.value_present[11]) {
-    state.value[11] = in.value[11];
+  if (in.value_present[index_of(Condition::RBgripTimeout)]) {
+    state.value[index_of(Condition::RBgripTimeout)] = in.value[index_of(Condition::RBgripTimeout)];
   }
-  if (in.value_present[12]) {
-    state.value[12] = in.value[12];
+  if (in.value_present[index_of(Condition::RBatInsertPlace)]) {
+    state.value[index_of(Condition::RBatInsertPlace)] = in.value[index_of(Condition::RBatInsertPlace)];
   }
-  if (in.value_present[13]) {
-    state.value[13] = in.value[13];
+  if (in.value_present[index_of(Condition::RBinserted)]) {
+    state.value[index_of(Condition::RBinserted)] = in.value[index_of(Condition::RBinserted)];
   }
-  if (in.value_present[14]) {
-    state.value[14] = in.value[14];
+  if (in.value_present[index_of(Condition::RBforceHigh)]) {
+    state.value[index_of(Condition::RBforceHigh)] = in.value[index_of(Condition::RBforceHigh)];
   }
 
   const bool w2 = state.reg[66];
@@ -156,14 +156,14 @@ void react(State& state, const Inputs& in, Outputs& out) {
   const bool w7 = state.reg[6];
   const bool w8 = w6 && w7;
   // plans/cell43/tasks.yaml:62:22 waiting for BeltATimeout
-  const bool w9 = state.value[1];
+  const bool w9 = state.value[index_of(Condition::BeltATimeout)];
   const bool w10 = w8 && w9;
   const bool w11 = state.reg[7];
   const bool w12 = w6 && w11;
   const bool w13 = w9 && w12;
   const bool w14 = w10 || w13;
   // plans/cell43/tasks.yaml:74:22 waiting for RAtrackingError
-  const bool w109 = state.value[3];
+  const bool w109 = state.value[index_of(Condition::RAtrackingError)];
   // plans/cell43/tasks.yaml:132:9 type-3 observer RAtrackingError of RAmoveToBeltA
   const bool w110 = state.reg[34];
   const bool w111 = w6 && w110;
@@ -195,7 +195,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   const bool w173 = state.reg[17];
   const bool w174 = w6 && w173;
   // plans/cell43/tasks.yaml:75:22 waiting for RAgripTimeout
-  const bool w175 = state.value[4];
+  const bool w175 = state.value[index_of(Condition::RAgripTimeout)];
   const bool w176 = w174 && w175;
   const bool w177 = state.reg[18];
   const bool w178 = w6 && w177;
@@ -207,7 +207,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   const bool w278 = w151 || w277;
   const bool w279 = w116 || w278;
   // plans/cell43/tasks.yaml:156:22 waiting for RBtrackingError
-  const bool w334 = state.value[9];
+  const bool w334 = state.value[index_of(Condition::RBtrackingError)];
   // plans/cell43/tasks.yaml:231:9 type-3 observer RBtrackingError of RBinsertInPlace
   const bool w335 = state.reg[63];
   const bool w336 = w6 && w335;
@@ -248,7 +248,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   const bool w385 = state.reg[49];
   const bool w386 = w6 && w385;
   // plans/cell43/tasks.yaml:181:22 waiting for RBgripTimeout
-  const bool w387 = state.value[11];
+  const bool w387 = state.value[index_of(Condition::RBgripTimeout)];
   const bool w388 = w386 && w387;
   const bool w389 = state.reg[50];
   const bool w390 = w6 && w389;
@@ -278,7 +278,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   const bool w29 = !w23;
   const bool w30 = w2 && w29;
   // plans/cell43/par.tf:6:30 waiting for BeltAFree
-  const bool w31 = state.value[0];
+  const bool w31 = state.value[index_of(Condition::BeltAFree)];
   const bool w32 = w30 && w31;
   // plans/cell43/par.tf:20:6 compound task BeltA
   const bool w33 = w6 && w29;
@@ -305,7 +305,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   // plans/cell43/par.tf:6:42 control of BeltAcontrol
   const bool w48 = state.reg[3];
   const bool w49 = w6 && w48;
-  const bool w50 = in.done[0];
+  const bool w50 = in.done[index_of(Exec::BeltAcontrol)];
   const bool w51 = w49 && w50;
   // plans/cell43/par.tf:20:6 compound task BeltA
   const bool w52 = w29 && w37;
@@ -370,7 +370,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   const bool w101 = state.reg[32];
   const bool w102 = w6 && w101;
   // plans/cell43/tasks.yaml:130:13 waiting for RAatBeltA
-  const bool w103 = state.value[7];
+  const bool w103 = state.value[index_of(Condition::RAatBeltA)];
   const bool w104 = w102 && w103;
   const bool w105 = state.reg[33];
   const bool w106 = w6 && w105;
@@ -382,10 +382,10 @@ void react(State& state, const Inputs& in, Outputs& out) {
   // plans/cell43/par.tf:12:35 control of RAmoveToBeltA
   const bool w119 = state.reg[31];
   const bool w120 = w6 && w119;
-  const bool w121 = in.done[4];
+  const bool w121 = in.done[index_of(Exec::RAmoveToBeltA)];
   const bool w122 = w120 && w121;
   // plans/cell43/tasks.yaml:71:27 waiting for NOT RAholding
-  const bool w123 = state.value[2];
+  const bool w123 = state.value[index_of(Condition::RAholding)];
   const bool w124 = !w123;
   // plans/cell43/par.tf:11:51 post-conditions of RAputOnLH
   const bool w125 = state.reg[28];
@@ -399,15 +399,15 @@ void react(State& state, const Inputs& in, Outputs& out) {
   // plans/cell43/par.tf:11:51 control of RAputOnLH
   const bool w132 = state.reg[27];
   const bool w133 = w6 && w132;
-  const bool w134 = in.done[3];
+  const bool w134 = in.done[index_of(Exec::RAputOnLH)];
   const bool w135 = w133 && w134;
   // plans/cell43/par.tf:11:41 waiting for LHempty
-  const bool w136 = state.value[6];
+  const bool w136 = state.value[index_of(Condition::LHempty)];
   // plans/cell43/par.tf:10:35 post-conditions of RAmoveToLH
   const bool w137 = state.reg[21];
   const bool w138 = w6 && w137;
   // plans/cell43/tasks.yaml:99:13 waiting for RAatLH
-  const bool w139 = state.value[5];
+  const bool w139 = state.value[index_of(Condition::RAatLH)];
   const bool w140 = w138 && w139;
   const bool w141 = state.reg[22];
   const bool w142 = w6 && w141;
@@ -419,7 +419,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   // plans/cell43/par.tf:10:35 control of RAmoveToLH
   const bool w154 = state.reg[20];
   const bool w155 = w6 && w154;
-  const bool w156 = in.done[2];
+  const bool w156 = in.done[index_of(Exec::RAmoveToLH)];
   const bool w157 = w155 && w156;
   // plans/cell43/par.tf:9:35 post-conditions of RAgripOnBeltA
   const bool w158 = state.reg[13];
@@ -437,7 +437,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   // plans/cell43/par.tf:9:35 control of RAgripOnBeltA
   const bool w183 = state.reg[12];
   const bool w184 = w6 && w183;
-  const bool w185 = in.done[1];
+  const bool w185 = in.done[index_of(Exec::RAgripOnBeltA)];
   const bool w186 = w184 && w185;
   // plans/cell43/par.tf:21:6 compound task RobotA
   const bool w187 = w29 && w99;
@@ -600,7 +600,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   const bool w326 = state.reg[58];
   const bool w327 = w6 && w326;
   // plans/cell43/tasks.yaml:228:13 waiting for RBinserted
-  const bool w328 = state.value[13];
+  const bool w328 = state.value[index_of(Condition::RBinserted)];
   const bool w329 = w327 && w328;
   const bool w330 = state.reg[59];
   const bool w331 = w6 && w330;
@@ -612,13 +612,13 @@ void react(State& state, const Inputs& in, Outputs& out) {
   // plans/cell43/par.tf:18:35 control of RBinsertInPlace
   const bool w344 = state.reg[57];
   const bool w345 = w6 && w344;
-  const bool w346 = in.done[8];
+  const bool w346 = in.done[index_of(Exec::RBinsertInPlace)];
   const bool w347 = w345 && w346;
   // plans/cell43/par.tf:17:35 post-conditions of RBmoveToInsertPlace
   const bool w348 = state.reg[53];
   const bool w349 = w6 && w348;
   // plans/cell43/tasks.yaml:205:13 waiting for RBatInsertPlace
-  const bool w350 = state.value[12];
+  const bool w350 = state.value[index_of(Condition::RBatInsertPlace)];
   const bool w351 = w349 && w350;
   const bool w352 = state.reg[54];
   const bool w353 = w6 && w352;
@@ -630,10 +630,10 @@ void react(State& state, const Inputs& in, Outputs& out) {
   // plans/cell43/par.tf:17:35 control of RBmoveToInsertPlace
   const bool w365 = state.reg[52];
   const bool w366 = w6 && w365;
-  const bool w367 = in.done[7];
+  const bool w367 = in.done[index_of(Exec::RBmoveToInsertPlace)];
   const bool w368 = w366 && w367;
   // plans/cell43/tasks.yaml:178:13 waiting for RBholding
-  const bool w369 = state.value[10];
+  const bool w369 = state.value[index_of(Condition::RBholding)];
   // plans/cell43/par.tf:16:35 post-conditions of RBgripOnLH
   const bool w370 = state.reg[45];
   const bool w371 = w6 && w370;
@@ -650,13 +650,13 @@ void react(State& state, const Inputs& in, Outputs& out) {
   // plans/cell43/par.tf:16:35 control of RBgripOnLH
   const bool w395 = state.reg[44];
   const bool w396 = w6 && w395;
-  const bool w397 = in.done[6];
+  const bool w397 = in.done[index_of(Exec::RBgripOnLH)];
   const bool w398 = w396 && w397;
   // plans/cell43/par.tf:15:35 post-conditions of RBmoveToLH
   const bool w399 = state.reg[39];
   const bool w400 = w6 && w399;
   // plans/cell43/tasks.yaml:154:13 waiting for RBatLH
-  const bool w401 = state.value[8];
+  const bool w401 = state.value[index_of(Condition::RBatLH)];
   const bool w402 = w400 && w401;
   const bool w403 = state.reg[40];
   const bool w404 = w6 && w403;
@@ -668,7 +668,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   // plans/cell43/par.tf:15:35 control of RBmoveToLH
   const bool w416 = state.reg[38];
   const bool w417 = w6 && w416;
-  const bool w418 = in.done[5];
+  const bool w418 = in.done[index_of(Exec::RBmoveToLH)];
   const bool w419 = w417 && w418;
   // plans/cell43/par.tf:22:6 compound task RobotB
   const bool w420 = w29 && w324;
@@ -1232,7 +1232,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   // plans/cell43/tasks.yaml:230:9 type-1 observer RBforceHigh of RBinsertInPlace
   const bool w863 = w6 && w474;
   // plans/cell43/tasks.yaml:230:22 waiting for RBforceHigh
-  const bool w864 = state.value[14];
+  const bool w864 = state.value[index_of(Condition::RBforceHigh)];
   const bool w865 = !w864;
   const bool w866 = w863 && w865;
   const bool w867 = w863 && w864;
@@ -1246,7 +1246,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   const bool w875 = w872 && w874;
   // plans/cell43/tasks.yaml:230:9 handler RBinsertionBackoff
   const bool w876 = w6 && w476;
-  const bool w877 = in.done[9];
+  const bool w877 = in.done[index_of(Exec::RBinsertionBackoff)];
   const bool w878 = w876 && w877;
   // plans/cell43/tasks.yaml:230:22 waiting for RBforceHigh
   const bool w879 = w865 && w878;
@@ -1320,26 +1320,26 @@ void react(State& state, const Inputs& in, Outputs& out) {
   const bool w930 = !w878;
   const bool w931 = w476 && w929 && w930;
   // Outputs of the instant.
-  out.start[0] = w564;
-  out.kill[0] = w904;
-  out.start[1] = w630;
-  out.kill[1] = w907;
-  out.start[2] = w663;
-  out.kill[2] = w910;
-  out.start[3] = w699;
-  out.kill[3] = w913;
-  out.start[4] = w720;
-  out.kill[4] = w916;
-  out.start[5] = w765;
-  out.kill[5] = w919;
-  out.start[6] = w791;
-  out.kill[6] = w922;
-  out.start[7] = w828;
-  out.kill[7] = w925;
-  out.start[8] = w850;
-  out.kill[8] = w928;
-  out.start[9] = w901;
-  out.kill[9] = w931;
+  out.start[index_of(Exec::BeltAcontrol)] = w564;
+  out.kill[index_of(Exec::BeltAcontrol)] = w904;
+  out.start[index_of(Exec::RAgripOnBeltA)] = w630;
+  out.kill[index_of(Exec::RAgripOnBeltA)] = w907;
+  out.start[index_of(Exec::RAmoveToLH)] = w663;
+  out.kill[index_of(Exec::RAmoveToLH)] = w910;
+  out.start[index_of(Exec::RAputOnLH)] = w699;
+  out.kill[index_of(Exec::RAputOnLH)] = w913;
+  out.start[index_of(Exec::RAmoveToBeltA)] = w720;
+  out.kill[index_of(Exec::RAmoveToBeltA)] = w916;
+  out.start[index_of(Exec::RBmoveToLH)] = w765;
+  out.kill[index_of(Exec::RBmoveToLH)] = w919;
+  out.start[index_of(Exec::RBgripOnLH)] = w791;
+  out.kill[index_of(Exec::RBgripOnLH)] = w922;
+  out.start[index_of(Exec::RBmoveToInsertPlace)] = w828;
+  out.kill[index_of(Exec::RBmoveToInsertPlace)] = w925;
+  out.start[index_of(Exec::RBinsertInPlace)] = w850;
+  out.kill[index_of(Exec::RBinsertInPlace)] = w928;
+  out.start[index_of(Exec::RBinsertionBackoff)] = w901;
+  out.kill[index_of(Exec::RBinsertionBackoff)] = w931;
   out.error = w530;
   out.terminated = w531;
   // The control state of the next instant.

@@ -46,6 +46,10 @@ enum class Condition : std::uint16_t {
   RBforceHigh = 14,
 };
 inline constexpr std::uint16_t kConditionCount = 15;
+/// The array index of an exec instance or a condition (the arrays of Inputs,
+/// Outputs and State are indexed by them).
+constexpr std::uint16_t index_of(Exec x) noexcept { return static_cast<std::uint16_t>(x); }
+constexpr std::uint16_t index_of(Condition c) noexcept { return static_cast<std::uint16_t>(c); }
 inline constexpr std::uint16_t kRegisterCount = 67;
 
 /// Exec instance names ("RAmoveToLH", "RAmoveToLH_2" ...), by Exec.

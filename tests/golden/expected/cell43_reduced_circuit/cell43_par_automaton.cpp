@@ -27,18 +27,18 @@ void reset(State& state) {
   state.reg[16] = false;
   state.reg[17] = false;
   state.reg[18] = true;
-  state.value[0] = false;
-  state.value[1] = false;
+  state.value[index_of(Condition::BeltAFree)] = false;
+  state.value[index_of(Condition::LHempty)] = false;
 }
 
 
 void react(State& state, const Inputs& in, Outputs& out) {
   // Condition values: a new value replaces the last one.
-  if (in.value_present[0]) {
-    state.value[0] = in.value[0];
+  if (in.value_present[index_of(Condition::BeltAFree)]) {
+    state.value[index_of(Condition::BeltAFree)] = in.value[index_of(Condition::BeltAFree)];
   }
-  if (in.value_present[1]) {
-    state.value[1] = in.value[1];
+  if (in.value_present[index_of(Condition::LHempty)]) {
+    state.value[index_of(Condition::LHempty)] = in.value[index_of(Condition::LHempty)];
   }
 
   const bool w2 = state.reg[18];
@@ -65,7 +65,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   const bool w20 = !w14;
   const bool w21 = w2 && w20;
   // plans/cell43/par.tf:6:30 waiting for BeltAFree
-  const bool w22 = state.value[0];
+  const bool w22 = state.value[index_of(Condition::BeltAFree)];
   const bool w23 = w21 && w22;
   // plans/cell43/par.tf:20:6 compound task BeltA
   const bool w24 = w7 && w20;
@@ -79,7 +79,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   // plans/cell43/par.tf:6:42 control of BeltAcontrol
   const bool w30 = state.reg[3];
   const bool w31 = w7 && w30;
-  const bool w32 = in.done[0];
+  const bool w32 = in.done[index_of(Exec::BeltAcontrol)];
   const bool w33 = w31 && w32;
   // plans/cell43/par.tf:20:6 compound task BeltA
   const bool w34 = w14 && w33;
@@ -127,7 +127,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   // plans/cell43/par.tf:12:35 control of RAmoveToBeltA
   const bool w69 = state.reg[10];
   const bool w70 = w7 && w69;
-  const bool w71 = in.done[4];
+  const bool w71 = in.done[index_of(Exec::RAmoveToBeltA)];
   const bool w72 = w70 && w71;
   // plans/cell43/par.tf:21:6 compound task RobotA
   const bool w73 = w14 && w72;
@@ -174,7 +174,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   const bool w105 = w14 && w104;
   const bool w106 = w15 || w105;
   // plans/cell43/par.tf:11:41 waiting for LHempty
-  const bool w107 = state.value[1];
+  const bool w107 = state.value[index_of(Condition::LHempty)];
   const bool w108 = !w107;
   // plans/cell43/par.tf:14:30 waiting for NOT LHempty
   const bool w109 = w21 && w108;
@@ -187,7 +187,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   // plans/cell43/par.tf:18:35 control of RBinsertInPlace
   const bool w115 = state.reg[16];
   const bool w116 = w7 && w115;
-  const bool w117 = in.done[8];
+  const bool w117 = in.done[index_of(Exec::RBinsertInPlace)];
   const bool w118 = w116 && w117;
   // plans/cell43/par.tf:22:6 compound task RobotB
   const bool w119 = w14 && w118;
@@ -295,7 +295,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   const bool w195 = w20 && w67;
   // plans/cell43/par.tf:9:35 control of RAgripOnBeltA
   const bool w196 = w7 && w76;
-  const bool w197 = in.done[1];
+  const bool w197 = in.done[index_of(Exec::RAgripOnBeltA)];
   const bool w198 = w196 && w197;
   // plans/cell43/par.tf:9:35 robot-task RAgripOnBeltA
   const bool w199 = w184 || w198;
@@ -314,7 +314,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   const bool w208 = w201 || w204 || w207;
   // plans/cell43/par.tf:10:35 control of RAmoveToLH
   const bool w209 = w7 && w77;
-  const bool w210 = in.done[2];
+  const bool w210 = in.done[index_of(Exec::RAmoveToLH)];
   const bool w211 = w209 && w210;
   // plans/cell43/par.tf:10:35 robot-task RAmoveToLH
   const bool w212 = w184 || w211;
@@ -341,7 +341,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   const bool w229 = w226 || w228;
   // plans/cell43/par.tf:11:51 control of RAputOnLH
   const bool w230 = w7 && w79;
-  const bool w231 = in.done[3];
+  const bool w231 = in.done[index_of(Exec::RAputOnLH)];
   const bool w232 = w230 && w231;
   // plans/cell43/par.tf:11:51 robot-task RAputOnLH
   const bool w233 = w184 || w232;
@@ -388,7 +388,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   const bool w262 = w20 && w113;
   // plans/cell43/par.tf:15:35 control of RBmoveToLH
   const bool w263 = w7 && w122;
-  const bool w264 = in.done[5];
+  const bool w264 = in.done[index_of(Exec::RBmoveToLH)];
   const bool w265 = w263 && w264;
   // plans/cell43/par.tf:15:35 robot-task RBmoveToLH
   const bool w266 = w251 || w265;
@@ -407,7 +407,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   const bool w275 = w268 || w271 || w274;
   // plans/cell43/par.tf:16:35 control of RBgripOnLH
   const bool w276 = w7 && w123;
-  const bool w277 = in.done[6];
+  const bool w277 = in.done[index_of(Exec::RBgripOnLH)];
   const bool w278 = w276 && w277;
   // plans/cell43/par.tf:16:35 robot-task RBgripOnLH
   const bool w279 = w251 || w278;
@@ -421,7 +421,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   const bool w285 = w281 || w284;
   // plans/cell43/par.tf:17:35 control of RBmoveToInsertPlace
   const bool w286 = w7 && w124;
-  const bool w287 = in.done[7];
+  const bool w287 = in.done[index_of(Exec::RBmoveToInsertPlace)];
   const bool w288 = w286 && w287;
   // plans/cell43/par.tf:17:35 robot-task RBmoveToInsertPlace
   const bool w289 = w251 || w288;
@@ -488,24 +488,24 @@ void react(State& state, const Inputs& in, Outputs& out) {
   const bool w334 = !w118;
   const bool w335 = w115 && w333 && w334;
   // Outputs of the instant.
-  out.start[0] = w306;
-  out.kill[0] = w311;
-  out.start[1] = w307;
-  out.kill[1] = w314;
-  out.start[2] = w214;
-  out.kill[2] = w317;
-  out.start[3] = w235;
-  out.kill[3] = w320;
-  out.start[4] = w242;
-  out.kill[4] = w323;
-  out.start[5] = w308;
-  out.kill[5] = w326;
-  out.start[6] = w281;
-  out.kill[6] = w329;
-  out.start[7] = w291;
-  out.kill[7] = w332;
-  out.start[8] = w298;
-  out.kill[8] = w335;
+  out.start[index_of(Exec::BeltAcontrol)] = w306;
+  out.kill[index_of(Exec::BeltAcontrol)] = w311;
+  out.start[index_of(Exec::RAgripOnBeltA)] = w307;
+  out.kill[index_of(Exec::RAgripOnBeltA)] = w314;
+  out.start[index_of(Exec::RAmoveToLH)] = w214;
+  out.kill[index_of(Exec::RAmoveToLH)] = w317;
+  out.start[index_of(Exec::RAputOnLH)] = w235;
+  out.kill[index_of(Exec::RAputOnLH)] = w320;
+  out.start[index_of(Exec::RAmoveToBeltA)] = w242;
+  out.kill[index_of(Exec::RAmoveToBeltA)] = w323;
+  out.start[index_of(Exec::RBmoveToLH)] = w308;
+  out.kill[index_of(Exec::RBmoveToLH)] = w326;
+  out.start[index_of(Exec::RBgripOnLH)] = w281;
+  out.kill[index_of(Exec::RBgripOnLH)] = w329;
+  out.start[index_of(Exec::RBmoveToInsertPlace)] = w291;
+  out.kill[index_of(Exec::RBmoveToInsertPlace)] = w332;
+  out.start[index_of(Exec::RBinsertInPlace)] = w298;
+  out.kill[index_of(Exec::RBinsertInPlace)] = w335;
   out.error = false;
   out.terminated = w148;
   // The control state of the next instant.

@@ -32,6 +32,10 @@ enum class Condition : std::uint16_t {
   LHempty = 1,
 };
 inline constexpr std::uint16_t kConditionCount = 2;
+/// The array index of an exec instance or a condition (the arrays of Inputs,
+/// Outputs and State are indexed by them).
+constexpr std::uint16_t index_of(Exec x) noexcept { return static_cast<std::uint16_t>(x); }
+constexpr std::uint16_t index_of(Condition c) noexcept { return static_cast<std::uint16_t>(c); }
 inline constexpr std::uint16_t kRegisterCount = 19;
 
 /// Exec instance names ("RAmoveToLH", "RAmoveToLH_2" ...), by Exec.

@@ -2780,33 +2780,33 @@ const Transition kTransitions[1248] = {
 
 void reset(State& state) {
   state.current = 0u;
-  state.value[0] = false;
-  state.value[1] = false;
+  state.value[index_of(Condition::BeltAFree)] = false;
+  state.value[index_of(Condition::LHempty)] = false;
 }
 
 void react(State& state, const Inputs& in, Outputs& out) {
   // Condition values: a new value replaces the last one.
-  if (in.value_present[0]) {
-    state.value[0] = in.value[0];
+  if (in.value_present[index_of(Condition::BeltAFree)]) {
+    state.value[index_of(Condition::BeltAFree)] = in.value[index_of(Condition::BeltAFree)];
   }
-  if (in.value_present[1]) {
-    state.value[1] = in.value[1];
+  if (in.value_present[index_of(Condition::LHempty)]) {
+    state.value[index_of(Condition::LHempty)] = in.value[index_of(Condition::LHempty)];
   }
   static_cast<void>(in.stop);
   static_cast<void>(in.done);
   bool variable[12];
   variable[0] = in.stop;  // STOP
-  variable[1] = state.value[0];  // BeltAFree
-  variable[2] = state.value[1];  // LHempty
-  variable[3] = in.done[0];  // DONE_BeltAcontrol
-  variable[4] = in.done[1];  // DONE_RAgripOnBeltA
-  variable[5] = in.done[2];  // DONE_RAmoveToLH
-  variable[6] = in.done[3];  // DONE_RAputOnLH
-  variable[7] = in.done[4];  // DONE_RAmoveToBeltA
-  variable[8] = in.done[5];  // DONE_RBmoveToLH
-  variable[9] = in.done[6];  // DONE_RBgripOnLH
-  variable[10] = in.done[7];  // DONE_RBmoveToInsertPlace
-  variable[11] = in.done[8];  // DONE_RBinsertInPlace
+  variable[1] = state.value[index_of(Condition::BeltAFree)];  // BeltAFree
+  variable[2] = state.value[index_of(Condition::LHempty)];  // LHempty
+  variable[3] = in.done[index_of(Exec::BeltAcontrol)];  // DONE_BeltAcontrol
+  variable[4] = in.done[index_of(Exec::RAgripOnBeltA)];  // DONE_RAgripOnBeltA
+  variable[5] = in.done[index_of(Exec::RAmoveToLH)];  // DONE_RAmoveToLH
+  variable[6] = in.done[index_of(Exec::RAputOnLH)];  // DONE_RAputOnLH
+  variable[7] = in.done[index_of(Exec::RAmoveToBeltA)];  // DONE_RAmoveToBeltA
+  variable[8] = in.done[index_of(Exec::RBmoveToLH)];  // DONE_RBmoveToLH
+  variable[9] = in.done[index_of(Exec::RBgripOnLH)];  // DONE_RBgripOnLH
+  variable[10] = in.done[index_of(Exec::RBmoveToInsertPlace)];  // DONE_RBmoveToInsertPlace
+  variable[11] = in.done[index_of(Exec::RBinsertInPlace)];  // DONE_RBinsertInPlace
   Reference reference = kRoot[state.current];
   for (std::uint16_t depth = 0u; depth < kVariableCount && (reference & kLeaf) == 0u; ++depth) {
     const Node& node = kNodes[reference];

@@ -34,38 +34,38 @@ void reset(State& state) {
   state.reg[23] = false;
   state.reg[24] = false;
   state.reg[25] = true;
-  state.value[0] = false;
-  state.value[1] = false;
-  state.value[2] = false;
-  state.value[3] = false;
-  state.value[4] = false;
-  state.value[5] = false;
-  state.value[6] = false;
+  state.value[index_of(Condition::CONTACT_DETECTION)] = false;
+  state.value[index_of(Condition::R1ForceHigh)] = false;
+  state.value[index_of(Condition::BACK_TO_INITIAL)] = false;
+  state.value[index_of(Condition::JACOBIAN)] = false;
+  state.value[index_of(Condition::JOINT_LIMIT)] = false;
+  state.value[index_of(Condition::WATCHDOG)] = false;
+  state.value[index_of(Condition::R1Retracted)] = false;
 }
 
 
 void react(State& state, const Inputs& in, Outputs& out) {
   // Condition values: a new value replaces the last one.
-  if (in.value_present[0]) {
-    state.value[0] = in.value[0];
+  if (in.value_present[index_of(Condition::CONTACT_DETECTION)]) {
+    state.value[index_of(Condition::CONTACT_DETECTION)] = in.value[index_of(Condition::CONTACT_DETECTION)];
   }
-  if (in.value_present[1]) {
-    state.value[1] = in.value[1];
+  if (in.value_present[index_of(Condition::R1ForceHigh)]) {
+    state.value[index_of(Condition::R1ForceHigh)] = in.value[index_of(Condition::R1ForceHigh)];
   }
-  if (in.value_present[2]) {
-    state.value[2] = in.value[2];
+  if (in.value_present[index_of(Condition::BACK_TO_INITIAL)]) {
+    state.value[index_of(Condition::BACK_TO_INITIAL)] = in.value[index_of(Condition::BACK_TO_INITIAL)];
   }
-  if (in.value_present[3]) {
-    state.value[3] = in.value[3];
+  if (in.value_present[index_of(Condition::JACOBIAN)]) {
+    state.value[index_of(Condition::JACOBIAN)] = in.value[index_of(Condition::JACOBIAN)];
   }
-  if (in.value_present[4]) {
-    state.value[4] = in.value[4];
+  if (in.value_present[index_of(Condition::JOINT_LIMIT)]) {
+    state.value[index_of(Condition::JOINT_LIMIT)] = in.value[index_of(Condition::JOINT_LIMIT)];
   }
-  if (in.value_present[5]) {
-    state.value[5] = in.value[5];
+  if (in.value_present[index_of(Condition::WATCHDOG)]) {
+    state.value[index_of(Condition::WATCHDOG)] = in.value[index_of(Condition::WATCHDOG)];
   }
-  if (in.value_present[6]) {
-    state.value[6] = in.value[6];
+  if (in.value_present[index_of(Condition::R1Retracted)]) {
+    state.value[index_of(Condition::R1Retracted)] = in.value[index_of(Condition::R1Retracted)];
   }
 
   const bool w2 = state.reg[25];
@@ -74,7 +74,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   const bool w4 = !w3;
   const bool w5 = w2 && w4;
   // plans/contour45/tasks.yaml:33:22 waiting for R1ForceHigh
-  const bool w19 = state.value[1];
+  const bool w19 = state.value[index_of(Condition::R1ForceHigh)];
   const bool w6 = !w2;
   // plans/contour45/tasks.yaml:59:9 type-3 observer R1ForceHigh of FollowContour
   const bool w20 = state.reg[18];
@@ -100,7 +100,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   const bool w7 = state.reg[23];
   const bool w8 = w6 && w7;
   // plans/contour45/tasks.yaml:93:13 waiting for R1Retracted
-  const bool w9 = state.value[6];
+  const bool w9 = state.value[index_of(Condition::R1Retracted)];
   const bool w10 = w8 && w9;
   const bool w11 = state.reg[24];
   const bool w12 = w6 && w11;
@@ -109,7 +109,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   // plans/contour45/contour.tf:10:6 control of Retract
   const bool w15 = state.reg[22];
   const bool w16 = w6 && w15;
-  const bool w17 = in.done[5];
+  const bool w17 = in.done[index_of(Exec::Retract)];
   const bool w18 = w16 && w17;
   // plans/contour45/contour.tf:9:6 robot-task FollowContour
   const bool w27 = !w26;
@@ -117,7 +117,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   const bool w28 = state.reg[11];
   const bool w29 = w6 && w28;
   // plans/contour45/tasks.yaml:55:13 waiting for BACK_TO_INITIAL
-  const bool w30 = state.value[2];
+  const bool w30 = state.value[index_of(Condition::BACK_TO_INITIAL)];
   const bool w31 = w29 && w30;
   const bool w32 = state.reg[12];
   const bool w33 = w6 && w32;
@@ -127,7 +127,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   const bool w36 = state.reg[20];
   const bool w37 = w6 && w36;
   // plans/contour45/tasks.yaml:60:15 waiting for WATCHDOG
-  const bool w38 = state.value[5];
+  const bool w38 = state.value[index_of(Condition::WATCHDOG)];
   const bool w39 = w37 && w38;
   const bool w40 = state.reg[21];
   const bool w41 = w6 && w40;
@@ -140,7 +140,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   const bool w46 = state.reg[16];
   const bool w47 = w6 && w46;
   // plans/contour45/tasks.yaml:58:22 waiting for JOINT_LIMIT
-  const bool w48 = state.value[4];
+  const bool w48 = state.value[index_of(Condition::JOINT_LIMIT)];
   const bool w49 = w47 && w48;
   const bool w50 = state.reg[17];
   const bool w51 = w6 && w50;
@@ -153,11 +153,11 @@ void react(State& state, const Inputs& in, Outputs& out) {
   // plans/contour45/contour.tf:9:6 control of FollowContour
   const bool w57 = state.reg[10];
   const bool w58 = w6 && w57;
-  const bool w59 = in.done[2];
+  const bool w59 = in.done[index_of(Exec::CONT_NEW_R1_contour)];
   const bool w60 = w58 && w59;
   // plans/contour45/tasks.yaml:31:13 waiting for CONTACT_DETECTION (expensive)
-  const bool w61 = state.value[0];
-  const bool w62 = in.value_present[0];
+  const bool w61 = state.value[index_of(Condition::CONTACT_DETECTION)];
+  const bool w62 = in.value_present[index_of(Condition::CONTACT_DETECTION)];
   // plans/contour45/contour.tf:9:6 pre-conditions of FollowContour
   const bool w63 = state.reg[9];
   const bool w64 = w6 && w63;
@@ -166,7 +166,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   // plans/contour45/tasks.yaml:54:12 sensor procedure SENSOR_CONTACT_DETECTION
   const bool w67 = state.reg[8];
   const bool w68 = w6 && w67;
-  const bool w69 = in.done[4];
+  const bool w69 = in.done[index_of(Exec::SENSOR_CONTACT_DETECTION_2)];
   const bool w70 = w68 && w69;
   // plans/contour45/tasks.yaml:31:13 waiting for CONTACT_DETECTION (expensive)
   const bool w71 = state.reg[5];
@@ -176,7 +176,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   // plans/contour45/tasks.yaml:31:13 sensor procedure SENSOR_CONTACT_DETECTION
   const bool w75 = state.reg[4];
   const bool w76 = w6 && w75;
-  const bool w77 = in.done[1];
+  const bool w77 = in.done[index_of(Exec::SENSOR_CONTACT_DETECTION_1)];
   const bool w78 = w76 && w77;
   // plans/contour45/contour.tf:8:6 post-conditions of Approach
   const bool w79 = state.reg[3];
@@ -196,7 +196,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   // plans/contour45/contour.tf:8:6 control of Approach
   const bool w98 = state.reg[2];
   const bool w99 = w6 && w98;
-  const bool w100 = in.done[0];
+  const bool w100 = in.done[index_of(Exec::Approach)];
   const bool w101 = w99 && w100;
   // plans/contour45/contour.tf:8:6 robot-task Approach
   const bool w102 = w71 || w75;
@@ -367,7 +367,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   // plans/contour45/tasks.yaml:57:9 type-1 observer JACOBIAN of FollowContour
   const bool w236 = w6 && w126;
   // plans/contour45/tasks.yaml:57:22 waiting for JACOBIAN
-  const bool w237 = state.value[3];
+  const bool w237 = state.value[index_of(Condition::JACOBIAN)];
   const bool w238 = !w237;
   const bool w239 = w236 && w238;
   const bool w240 = w236 && w237;
@@ -381,7 +381,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   const bool w248 = w245 && w247;
   // plans/contour45/tasks.yaml:57:9 handler JACOBIAN_PROCESSING
   const bool w249 = w6 && w128;
-  const bool w250 = in.done[3];
+  const bool w250 = in.done[index_of(Exec::JACOBIAN_PROCESSING)];
   const bool w251 = w249 && w250;
   // plans/contour45/tasks.yaml:57:22 waiting for JACOBIAN
   const bool w252 = w238 && w251;
@@ -474,18 +474,18 @@ void react(State& state, const Inputs& in, Outputs& out) {
   const bool w319 = !w18;
   const bool w320 = w15 && w318 && w319;
   // Outputs of the instant.
-  out.start[0] = w181;
-  out.kill[0] = w305;
-  out.start[1] = w188;
-  out.kill[1] = w308;
-  out.start[2] = w223;
-  out.kill[2] = w311;
-  out.start[3] = w302;
-  out.kill[3] = w314;
-  out.start[4] = w210;
-  out.kill[4] = w317;
-  out.start[5] = w289;
-  out.kill[5] = w320;
+  out.start[index_of(Exec::Approach)] = w181;
+  out.kill[index_of(Exec::Approach)] = w305;
+  out.start[index_of(Exec::SENSOR_CONTACT_DETECTION_1)] = w188;
+  out.kill[index_of(Exec::SENSOR_CONTACT_DETECTION_1)] = w308;
+  out.start[index_of(Exec::CONT_NEW_R1_contour)] = w223;
+  out.kill[index_of(Exec::CONT_NEW_R1_contour)] = w311;
+  out.start[index_of(Exec::JACOBIAN_PROCESSING)] = w302;
+  out.kill[index_of(Exec::JACOBIAN_PROCESSING)] = w314;
+  out.start[index_of(Exec::SENSOR_CONTACT_DETECTION_2)] = w210;
+  out.kill[index_of(Exec::SENSOR_CONTACT_DETECTION_2)] = w317;
+  out.start[index_of(Exec::Retract)] = w289;
+  out.kill[index_of(Exec::Retract)] = w320;
   out.error = w159;
   out.terminated = w160;
   // The control state of the next instant.

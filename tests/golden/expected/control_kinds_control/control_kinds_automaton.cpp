@@ -34,46 +34,46 @@ void reset(State& state) {
   state.reg[23] = false;
   state.reg[24] = false;
   state.reg[25] = true;
-  state.value[0] = false;
-  state.value[1] = false;
-  state.value[2] = false;
-  state.value[3] = false;
-  state.value[4] = false;
-  state.value[5] = false;
-  state.value[6] = false;
-  state.value[7] = false;
-  state.value[8] = false;
+  state.value[index_of(Condition::ArmAtGoal)] = false;
+  state.value[index_of(Condition::ArmPose)] = false;
+  state.value[index_of(Condition::ArmNear)] = false;
+  state.value[index_of(Condition::ArmTimeout)] = false;
+  state.value[index_of(Condition::ArmLimit)] = false;
+  state.value[index_of(Condition::ArmSingular)] = false;
+  state.value[index_of(Condition::ArmHome)] = false;
+  state.value[index_of(Condition::ArmForce)] = false;
+  state.value[index_of(Condition::ViceTimeout)] = false;
 }
 
 
 void react(State& state, const Inputs& in, Outputs& out) {
   // Condition values: a new value replaces the last one.
-  if (in.value_present[0]) {
-    state.value[0] = in.value[0];
+  if (in.value_present[index_of(Condition::ArmAtGoal)]) {
+    state.value[index_of(Condition::ArmAtGoal)] = in.value[index_of(Condition::ArmAtGoal)];
   }
-  if (in.value_present[1]) {
-    state.value[1] = in.value[1];
+  if (in.value_present[index_of(Condition::ArmPose)]) {
+    state.value[index_of(Condition::ArmPose)] = in.value[index_of(Condition::ArmPose)];
   }
-  if (in.value_present[2]) {
-    state.value[2] = in.value[2];
+  if (in.value_present[index_of(Condition::ArmNear)]) {
+    state.value[index_of(Condition::ArmNear)] = in.value[index_of(Condition::ArmNear)];
   }
-  if (in.value_present[3]) {
-    state.value[3] = in.value[3];
+  if (in.value_present[index_of(Condition::ArmTimeout)]) {
+    state.value[index_of(Condition::ArmTimeout)] = in.value[index_of(Condition::ArmTimeout)];
   }
-  if (in.value_present[4]) {
-    state.value[4] = in.value[4];
+  if (in.value_present[index_of(Condition::ArmLimit)]) {
+    state.value[index_of(Condition::ArmLimit)] = in.value[index_of(Condition::ArmLimit)];
   }
-  if (in.value_present[5]) {
-    state.value[5] = in.value[5];
+  if (in.value_present[index_of(Condition::ArmSingular)]) {
+    state.value[index_of(Condition::ArmSingular)] = in.value[index_of(Condition::ArmSingular)];
   }
-  if (in.value_present[6]) {
-    state.value[6] = in.value[6];
+  if (in.value_present[index_of(Condition::ArmHome)]) {
+    state.value[index_of(Condition::ArmHome)] = in.value[index_of(Condition::ArmHome)];
   }
-  if (in.value_present[7]) {
-    state.value[7] = in.value[7];
+  if (in.value_present[index_of(Condition::ArmForce)]) {
+    state.value[index_of(Condition::ArmForce)] = in.value[index_of(Condition::ArmForce)];
   }
-  if (in.value_present[8]) {
-    state.value[8] = in.value[8];
+  if (in.value_present[index_of(Condition::ViceTimeout)]) {
+    state.value[index_of(Condition::ViceTimeout)] = in.value[index_of(Condition::ViceTimeout)];
   }
 
   const bool w2 = state.reg[25];
@@ -85,14 +85,14 @@ void react(State& state, const Inputs& in, Outputs& out) {
   // tests/runtime/fixtures/control_kinds.tf:4:52 control of Lock
   const bool w7 = state.reg[22];
   const bool w8 = w6 && w7;
-  const bool w9 = in.done[4];
+  const bool w9 = in.done[index_of(Exec::Lock)];
   const bool w10 = w8 && w9;
   const bool w11 = !w10;
   // tests/runtime/fixtures/control_kinds.yaml:74:9 type-2 observer ViceTimeout of Lock
   const bool w12 = state.reg[23];
   const bool w13 = w6 && w12;
   // tests/runtime/fixtures/control_kinds.yaml:74:22 waiting for ViceTimeout
-  const bool w14 = state.value[8];
+  const bool w14 = state.value[index_of(Condition::ViceTimeout)];
   const bool w15 = w13 && w14;
   const bool w16 = state.reg[24];
   const bool w17 = w6 && w16;
@@ -126,7 +126,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   const bool w39 = state.reg[3];
   const bool w40 = w6 && w39;
   // tests/runtime/fixtures/control_kinds.yaml:23:13 waiting for ArmAtGoal
-  const bool w41 = state.value[0];
+  const bool w41 = state.value[index_of(Condition::ArmAtGoal)];
   const bool w42 = w40 && w41;
   const bool w43 = state.reg[4];
   const bool w44 = w6 && w43;
@@ -139,7 +139,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   const bool w49 = w2 && w48;
   const bool w50 = state.reg[2];
   const bool w51 = w6 && w50;
-  const bool w52 = in.done[0];
+  const bool w52 = in.done[index_of(Exec::JointRef)];
   const bool w53 = !w52;
   const bool w54 = w51 && w53;
   const bool w55 = w48 && w54;
@@ -170,7 +170,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   const bool w74 = state.reg[6];
   const bool w75 = w6 && w74;
   // tests/runtime/fixtures/control_kinds.yaml:32:13 waiting for ArmPose
-  const bool w76 = state.value[1];
+  const bool w76 = state.value[index_of(Condition::ArmPose)];
   const bool w77 = w75 && w76;
   const bool w78 = state.reg[7];
   const bool w79 = w6 && w78;
@@ -183,7 +183,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   const bool w84 = w73 && w83;
   const bool w85 = state.reg[5];
   const bool w86 = w6 && w85;
-  const bool w87 = in.done[1];
+  const bool w87 = in.done[index_of(Exec::PoseGrad)];
   const bool w88 = !w87;
   const bool w89 = w86 && w88;
   const bool w90 = w83 && w89;
@@ -215,7 +215,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   const bool w110 = state.reg[9];
   const bool w111 = w6 && w110;
   // tests/runtime/fixtures/control_kinds.yaml:43:13 waiting for ArmNear
-  const bool w112 = state.value[2];
+  const bool w112 = state.value[index_of(Condition::ArmNear)];
   const bool w113 = w111 && w112;
   const bool w114 = state.reg[10];
   const bool w115 = w6 && w114;
@@ -228,7 +228,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   const bool w120 = w109 && w119;
   const bool w121 = state.reg[8];
   const bool w122 = w6 && w121;
-  const bool w123 = in.done[2];
+  const bool w123 = in.done[index_of(Exec::RedGrad)];
   const bool w124 = !w123;
   const bool w125 = w122 && w124;
   const bool w126 = w119 && w125;
@@ -259,14 +259,14 @@ void react(State& state, const Inputs& in, Outputs& out) {
   // tests/runtime/fixtures/control_kinds.tf:4:38 control of JointNoPost
   const bool w146 = state.reg[11];
   const bool w147 = w6 && w146;
-  const bool w148 = in.done[3];
+  const bool w148 = in.done[index_of(Exec::JointNoPost)];
   const bool w149 = w147 && w148;
   const bool w150 = !w149;
   // tests/runtime/fixtures/control_kinds.yaml:55:9 type-2 observer ArmTimeout of JointNoPost
   const bool w151 = state.reg[12];
   const bool w152 = w6 && w151;
   // tests/runtime/fixtures/control_kinds.yaml:55:22 waiting for ArmTimeout
-  const bool w153 = state.value[3];
+  const bool w153 = state.value[index_of(Condition::ArmTimeout)];
   const bool w154 = w152 && w153;
   const bool w155 = state.reg[13];
   const bool w156 = w6 && w155;
@@ -278,7 +278,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   const bool w160 = state.reg[14];
   const bool w161 = w6 && w160;
   // tests/runtime/fixtures/control_kinds.yaml:56:22 waiting for ArmLimit
-  const bool w162 = state.value[4];
+  const bool w162 = state.value[index_of(Condition::ArmLimit)];
   const bool w163 = w161 && w162;
   const bool w164 = state.reg[15];
   const bool w165 = w6 && w164;
@@ -290,7 +290,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   const bool w170 = state.reg[16];
   const bool w171 = w6 && w170;
   // tests/runtime/fixtures/control_kinds.yaml:57:22 waiting for ArmSingular
-  const bool w172 = state.value[5];
+  const bool w172 = state.value[index_of(Condition::ArmSingular)];
   const bool w173 = w171 && w172;
   const bool w174 = state.reg[17];
   const bool w175 = w6 && w174;
@@ -302,7 +302,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   const bool w190 = state.reg[20];
   const bool w191 = w6 && w190;
   // tests/runtime/fixtures/control_kinds.yaml:59:22 waiting for ArmForce
-  const bool w192 = state.value[7];
+  const bool w192 = state.value[index_of(Condition::ArmForce)];
   const bool w193 = w191 && w192;
   const bool w194 = state.reg[21];
   const bool w195 = w6 && w194;
@@ -312,7 +312,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   const bool w180 = state.reg[18];
   const bool w181 = w6 && w180;
   // tests/runtime/fixtures/control_kinds.yaml:58:22 waiting for ArmHome
-  const bool w182 = state.value[6];
+  const bool w182 = state.value[index_of(Condition::ArmHome)];
   const bool w183 = w181 && w182;
   const bool w184 = state.reg[19];
   const bool w185 = w6 && w184;
@@ -433,16 +433,16 @@ void react(State& state, const Inputs& in, Outputs& out) {
   const bool w283 = !w262;
   const bool w284 = w7 && w11 && w283;
   // Outputs of the instant.
-  out.start[0] = w49;
-  out.kill[0] = w274;
-  out.start[1] = w84;
-  out.kill[1] = w277;
-  out.start[2] = w120;
-  out.kill[2] = w280;
-  out.start[3] = w212;
-  out.kill[3] = w282;
-  out.start[4] = w259;
-  out.kill[4] = w284;
+  out.start[index_of(Exec::JointRef)] = w49;
+  out.kill[index_of(Exec::JointRef)] = w274;
+  out.start[index_of(Exec::PoseGrad)] = w84;
+  out.kill[index_of(Exec::PoseGrad)] = w277;
+  out.start[index_of(Exec::RedGrad)] = w120;
+  out.kill[index_of(Exec::RedGrad)] = w280;
+  out.start[index_of(Exec::JointNoPost)] = w212;
+  out.kill[index_of(Exec::JointNoPost)] = w282;
+  out.start[index_of(Exec::Lock)] = w259;
+  out.kill[index_of(Exec::Lock)] = w284;
   out.error = false;
   out.terminated = w21;
   // The control state of the next instant.

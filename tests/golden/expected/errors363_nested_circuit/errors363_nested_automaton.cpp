@@ -34,34 +34,34 @@ void reset(State& state) {
   state.reg[23] = false;
   state.reg[24] = false;
   state.reg[25] = true;
-  state.value[0] = false;
-  state.value[1] = false;
-  state.value[2] = false;
-  state.value[3] = false;
-  state.value[4] = false;
-  state.value[5] = false;
+  state.value[index_of(Condition::ErrB1)] = false;
+  state.value[index_of(Condition::ErrB2)] = false;
+  state.value[index_of(Condition::ErrP1)] = false;
+  state.value[index_of(Condition::ErrP2)] = false;
+  state.value[index_of(Condition::ErrP3)] = false;
+  state.value[index_of(Condition::ErrB4)] = false;
 }
 
 
 void react(State& state, const Inputs& in, Outputs& out) {
   // Condition values: a new value replaces the last one.
-  if (in.value_present[0]) {
-    state.value[0] = in.value[0];
+  if (in.value_present[index_of(Condition::ErrB1)]) {
+    state.value[index_of(Condition::ErrB1)] = in.value[index_of(Condition::ErrB1)];
   }
-  if (in.value_present[1]) {
-    state.value[1] = in.value[1];
+  if (in.value_present[index_of(Condition::ErrB2)]) {
+    state.value[index_of(Condition::ErrB2)] = in.value[index_of(Condition::ErrB2)];
   }
-  if (in.value_present[2]) {
-    state.value[2] = in.value[2];
+  if (in.value_present[index_of(Condition::ErrP1)]) {
+    state.value[index_of(Condition::ErrP1)] = in.value[index_of(Condition::ErrP1)];
   }
-  if (in.value_present[3]) {
-    state.value[3] = in.value[3];
+  if (in.value_present[index_of(Condition::ErrP2)]) {
+    state.value[index_of(Condition::ErrP2)] = in.value[index_of(Condition::ErrP2)];
   }
-  if (in.value_present[4]) {
-    state.value[4] = in.value[4];
+  if (in.value_present[index_of(Condition::ErrP3)]) {
+    state.value[index_of(Condition::ErrP3)] = in.value[index_of(Condition::ErrP3)];
   }
-  if (in.value_present[5]) {
-    state.value[5] = in.value[5];
+  if (in.value_present[index_of(Condition::ErrB4)]) {
+    state.value[index_of(Condition::ErrB4)] = in.value[index_of(Condition::ErrB4)];
   }
 
   const bool w2 = state.reg[25];
@@ -73,13 +73,13 @@ void react(State& state, const Inputs& in, Outputs& out) {
   // plans/errors363/nested.tf:10:37 control of P1
   const bool w7 = state.reg[10];
   const bool w8 = w6 && w7;
-  const bool w9 = in.done[3];
+  const bool w9 = in.done[index_of(Exec::P1)];
   const bool w10 = w8 && w9;
   // plans/errors363/tasks.yaml:40:48 error condition ErrP1 of P1
   const bool w11 = state.reg[11];
   const bool w12 = w6 && w11;
   // plans/errors363/tasks.yaml:40:48 waiting for ErrP1
-  const bool w13 = state.value[2];
+  const bool w13 = state.value[index_of(Condition::ErrP1)];
   const bool w14 = w12 && w13;
   const bool w15 = state.reg[12];
   const bool w16 = w6 && w15;
@@ -91,7 +91,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   const bool w20 = state.reg[14];
   const bool w21 = w6 && w20;
   // plans/errors363/tasks.yaml:49:48 waiting for ErrP2
-  const bool w22 = state.value[3];
+  const bool w22 = state.value[index_of(Condition::ErrP2)];
   const bool w23 = w21 && w22;
   const bool w24 = state.reg[15];
   const bool w25 = w6 && w24;
@@ -107,13 +107,13 @@ void react(State& state, const Inputs& in, Outputs& out) {
   // plans/errors363/nested.tf:8:20 control of B1
   const bool w34 = state.reg[2];
   const bool w35 = w6 && w34;
-  const bool w36 = in.done[0];
+  const bool w36 = in.done[index_of(Exec::B1)];
   const bool w37 = w35 && w36;
   // plans/errors363/tasks.yaml:53:48 error condition ErrB1 of B1
   const bool w38 = state.reg[3];
   const bool w39 = w6 && w38;
   // plans/errors363/tasks.yaml:53:48 waiting for ErrB1
-  const bool w40 = state.value[0];
+  const bool w40 = state.value[index_of(Condition::ErrB1)];
   const bool w41 = w39 && w40;
   const bool w42 = state.reg[4];
   const bool w43 = w6 && w42;
@@ -130,13 +130,13 @@ void react(State& state, const Inputs& in, Outputs& out) {
   // plans/errors363/nested.tf:9:34 control of B2
   const bool w52 = state.reg[5];
   const bool w53 = w6 && w52;
-  const bool w54 = in.done[1];
+  const bool w54 = in.done[index_of(Exec::B2)];
   const bool w55 = w53 && w54;
   // plans/errors363/tasks.yaml:54:48 error condition ErrB2 of B2
   const bool w56 = state.reg[6];
   const bool w57 = w6 && w56;
   // plans/errors363/tasks.yaml:54:48 waiting for ErrB2
-  const bool w58 = state.value[1];
+  const bool w58 = state.value[index_of(Condition::ErrB2)];
   const bool w59 = w57 && w58;
   const bool w60 = state.reg[7];
   const bool w61 = w6 && w60;
@@ -155,7 +155,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   // plans/errors363/nested.tf:9:39 control of T2
   const bool w72 = state.reg[9];
   const bool w73 = w6 && w72;
-  const bool w74 = in.done[2];
+  const bool w74 = in.done[index_of(Exec::T2)];
   const bool w75 = w73 && w74;
   // plans/errors363/nested.tf:9:20 STRONG-ERROR
   const bool w76 = w71 || w75;
@@ -172,13 +172,13 @@ void react(State& state, const Inputs& in, Outputs& out) {
   // plans/errors363/nested.tf:12:37 control of P3
   const bool w84 = state.reg[17];
   const bool w85 = w6 && w84;
-  const bool w86 = in.done[5];
+  const bool w86 = in.done[index_of(Exec::P3)];
   const bool w87 = w85 && w86;
   // plans/errors363/tasks.yaml:50:48 error condition ErrP3 of P3
   const bool w88 = state.reg[18];
   const bool w89 = w6 && w88;
   // plans/errors363/tasks.yaml:50:48 waiting for ErrP3
-  const bool w90 = state.value[4];
+  const bool w90 = state.value[index_of(Condition::ErrP3)];
   const bool w91 = w89 && w90;
   const bool w92 = state.reg[19];
   const bool w93 = w6 && w92;
@@ -209,13 +209,13 @@ void react(State& state, const Inputs& in, Outputs& out) {
   // plans/errors363/nested.tf:13:20 control of B4
   const bool w109 = state.reg[20];
   const bool w110 = w6 && w109;
-  const bool w111 = in.done[6];
+  const bool w111 = in.done[index_of(Exec::B4)];
   const bool w112 = w110 && w111;
   // plans/errors363/tasks.yaml:55:48 error condition ErrB4 of B4
   const bool w113 = state.reg[21];
   const bool w114 = w6 && w113;
   // plans/errors363/tasks.yaml:55:48 waiting for ErrB4
-  const bool w115 = state.value[5];
+  const bool w115 = state.value[index_of(Condition::ErrB4)];
   const bool w116 = w114 && w115;
   const bool w117 = state.reg[22];
   const bool w118 = w6 && w117;
@@ -243,7 +243,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   // plans/errors363/nested.tf:14:15 control of Pprocessing
   const bool w137 = state.reg[24];
   const bool w138 = w6 && w137;
-  const bool w139 = in.done[7];
+  const bool w139 = in.done[index_of(Exec::Pprocessing)];
   const bool w140 = w138 && w139;
   // plans/errors363/nested.tf:8:1 STRONG-ERROR
   const bool w141 = w136 || w140;
@@ -364,7 +364,7 @@ void react(State& state, const Inputs& in, Outputs& out) {
   const bool w229 = w226 || w228;
   // plans/errors363/nested.tf:11:50 control of P2
   const bool w230 = w6 && w99;
-  const bool w231 = in.done[4];
+  const bool w231 = in.done[index_of(Exec::P2)];
   const bool w232 = w230 && w231;
   // plans/errors363/nested.tf:11:50 robot-task P2
   const bool w233 = w27 || w232;
@@ -496,22 +496,22 @@ void react(State& state, const Inputs& in, Outputs& out) {
   const bool w328 = !w140;
   const bool w329 = w137 && w327 && w328;
   // Outputs of the instant.
-  out.start[0] = w169;
-  out.kill[0] = w308;
-  out.start[1] = w187;
-  out.kill[1] = w311;
-  out.start[2] = w210;
-  out.kill[2] = w314;
-  out.start[3] = w217;
-  out.kill[3] = w317;
-  out.start[4] = w240;
-  out.kill[4] = w320;
-  out.start[5] = w263;
-  out.kill[5] = w323;
-  out.start[6] = w278;
-  out.kill[6] = w326;
-  out.start[7] = w301;
-  out.kill[7] = w329;
+  out.start[index_of(Exec::B1)] = w169;
+  out.kill[index_of(Exec::B1)] = w308;
+  out.start[index_of(Exec::B2)] = w187;
+  out.kill[index_of(Exec::B2)] = w311;
+  out.start[index_of(Exec::T2)] = w210;
+  out.kill[index_of(Exec::T2)] = w314;
+  out.start[index_of(Exec::P1)] = w217;
+  out.kill[index_of(Exec::P1)] = w317;
+  out.start[index_of(Exec::P2)] = w240;
+  out.kill[index_of(Exec::P2)] = w320;
+  out.start[index_of(Exec::P3)] = w263;
+  out.kill[index_of(Exec::P3)] = w323;
+  out.start[index_of(Exec::B4)] = w278;
+  out.kill[index_of(Exec::B4)] = w326;
+  out.start[index_of(Exec::Pprocessing)] = w301;
+  out.kill[index_of(Exec::Pprocessing)] = w329;
   out.error = w143;
   out.terminated = w144;
   // The control state of the next instant.
