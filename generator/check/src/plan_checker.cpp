@@ -14,6 +14,7 @@ bool check_plan(PlanFile& plan, const TaskModel& model, DiagEngine& diags, const
   check_precedence(plan, expanded, diags);
   check_instantaneous_loops(plan, model, diags);
   check_resource_conflicts(expanded, model, diags);
+  check_start_reads(plan, expanded, model, diags);
   check_cpp_names(model, diags);
   return diags.error_count() == errors_before;
 }

@@ -20,6 +20,9 @@ bool check_precedence(const PlanFile& plan, const ExpandedPlan& expanded, DiagEn
 bool check_instantaneous_loops(const PlanFile& plan, const TaskModel& model, DiagEngine& diags);
 bool check_resource_conflicts(const ExpandedPlan& expanded, const TaskModel& model, DiagEngine& diags);
 bool check_cpp_names(const TaskModel& model, DiagEngine& diags);
+/// Warnings only (negated-at-start).
+void check_start_reads(const PlanFile& plan, const ExpandedPlan& expanded, const TaskModel& model,
+                       DiagEngine& diags);
 
 /// True when `node` may terminate in the instant it starts, not counting an
 /// ambient STOP request (see docs/semantics.md, "Instantaneous plans").
