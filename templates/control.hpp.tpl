@@ -36,7 +36,7 @@ namespace {{NAMESPACE}} {
 
 /// Discrete commands (gripper, fixture): the call reports its termination this
 /// long after its start (the drive is assumed settled; no feedback is read).
-inline constexpr double kDiscreteSettleSeconds = 0.5;
+inline constexpr double kDiscreteSettleSeconds = {{DISCRETE_SETTLE_SECONDS}};
 /// A manipulator task without post-conditions ends when its final error and its
 /// velocity are below its target_reached monitor's tolerance, or this one.
 inline constexpr double kDefaultTargetTolerance = 1.0e-3;

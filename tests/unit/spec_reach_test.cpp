@@ -77,5 +77,21 @@ TEST(SpecReach, AJointGoalOutsideItsLimitsIsAnErrorAtTheNumber) {
   EXPECT_NE(r.err.find("puma560.yaml:"), std::string::npos) << "the note points at the joint: " << r.err;
 }
 
+TEST(SpecMonitors, AWatchdogLongerThanAGrippersOwnEndCanNeverFire) {
+  const std::string from = "      task_function: { kind: gripper, action: open }\n";
+  const std::string to = from + "      monitors: [ { kind: watchdog, max_time: 2.0, raises: RAgripTimeout } ]\n";
+  const Edited e = edit_spec("cell43", from, to, from.size() + 18);
+  const testing::CliRun r = check("cell43/par.tf", e.spec_path);
+  EXPECT_EQ(r.status, kExitOk) << r.err;  // a warning
+  EXPECT_NE(r.err.find("tasks.yaml:" + e.location + ": warning: this watchdog of task 'RAputOnLH' waits 2 s, but the "
+                       "task's control (a gripper 'open') ends by itself 0.5 s after its start and stops its "
+                       "monitors: it can never raise 'RAgripTimeout' [dead-monitor]"),
+            std::string::npos)
+      << r.err;
+  const Edited short_one = edit_spec("cell43", from,
+                                     from + "      monitors: [ { kind: watchdog, max_time: 0.3, raises: RAgripTimeout } ]\n", 0);
+  EXPECT_EQ(check("cell43/par.tf", short_one.spec_path).err.find("dead-monitor"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace rtgen

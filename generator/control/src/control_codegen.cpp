@@ -14,6 +14,7 @@
 #include "application_glue.hpp"
 #include "control_checks.hpp"
 #include "control_context.hpp"
+#include "rtgen/control/expr_emitter.hpp"
 #include "rtgen/control/robot_model_codegen.hpp"
 #include "rtgen/emit/cpp_identifier.hpp"
 #include "rtgen/emit/templates.hpp"
@@ -116,6 +117,7 @@ std::optional<std::vector<GeneratedFile>> control_to_cpp(const TaskModel& tasks,
                                generated_banner(options.provenance)};
   TemplateValues v = file_values(names, "CONTROL");
   v["MODEL_INCLUDES"] = model_includes;
+  v["DISCRETE_SETTLE_SECONDS"] = double_literal(kDiscreteSettleSeconds);
   v["ROBOTS"] = robots_hpp;
   v["CLASSES"] = classes_hpp;
   v["HEADER"] = names.base + "_control.hpp";

@@ -73,6 +73,24 @@ private:
     for (const ConditionRef& ref : task.errors) check_condition(ref, "the error conditions of " + what);
     for (const ObserverSpec& observer : task.observers) check_condition(observer.condition, "an observer of " + what);
     if (task.control) check_control(task, *task.control, resource, raised);
+    if (task.control) check_monitors_outlive_control(task, *task.control);
+  }
+
+  // A gripper or fixture action's control ends by itself kDiscreteSettleSeconds
+  // after its start, and its monitors end with it: a watchdog that waits longer
+  // can never fire.
+  void check_monitors_outlive_control(const TaskSpec& task, const ControlSpec& control) {
+    const TaskFunctionKind kind = control.task_function.kind;
+    if (kind != TaskFunctionKind::Gripper && kind != TaskFunctionKind::Fixture) return;
+    for (const MonitorSpec& monitor : control.monitors) {
+      if (monitor.kind != MonitorKind::Watchdog || monitor.threshold <= kDiscreteSettleSeconds) continue;
+      diags_.warning("dead-monitor", monitor.range,
+                     "this watchdog of task '" + task.name + "' waits " + number(monitor.threshold) +
+                         " s, but the task's control (a " + std::string(task_function_kind_name(kind)) + " '" +
+                         control.task_function.action + "') ends by itself " + number(kDiscreteSettleSeconds) +
+                         " s after its start and stops its monitors: it can never raise '" + monitor.raises + "'")
+          .notes.push_back({control.task_function.range, "the control of '" + task.name + "' is declared here"});
+    }
   }
 
   void check_control(const TaskSpec& task, const ControlSpec& control, const ResourceSpec* resource,

@@ -63,6 +63,10 @@ enum class TaskFunctionKind {
   Fixture,
 };
 
+/// A gripper or fixture action's control reports its termination this long after
+/// its start (no feedback: the drive is assumed settled). Its monitors end with it.
+inline constexpr double kDiscreteSettleSeconds = 0.5;
+
 enum class TrajectoryKind { Quintic, ReferenceModel };
 enum class LawKind { Newton, Gradient };
 enum class MassModel { Full, Diagonal, Constant };
