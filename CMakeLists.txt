@@ -8,6 +8,7 @@ option(RTGEN_BUILD_FIRMWARE "Build target_runtime and the SIL bench" ON)
 option(RTGEN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(RTGEN_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(RTGEN_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(RTGEN_SANITIZE "Build every host target with ASan + UBSan (scripts/test.sh --sanitize)" OFF)
 
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -18,6 +19,15 @@ endif()
 # the fuzz targets' own files: libFuzzer can only steer by what is instrumented.
 if(RTGEN_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Sanitizer builds (build-sanitize/) instrument every host target; UBSan findings
+# abort (no recovery) so that a test sees them. Commands that compile emitted code
+# with their own flags (the cpp trace engine, the Cortex-M7 cross builds) are not
+# affected: they do not use these options.
+if(RTGEN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -3,7 +3,8 @@
 // Linking support/counting_allocator.cpp into a test executable replaces its
 // global operator new / delete and malloc / calloc / realloc / free with versions
 // that count every allocation (forwarding to glibc's), so a test can assert that
-// a stretch of code allocates nothing.
+// a stretch of code allocates nothing. Under AddressSanitizer it counts through
+// ASan's allocation hook instead (counting_allocator.cpp).
 //
 //===----------------------------------------------------------------------===//
 #ifndef RTGEN_TESTS_RUNTIME_COUNTING_ALLOCATOR_H_
