@@ -13,7 +13,7 @@ add_executable(rtgen_unit_tests ${RTGEN_UNIT_TESTS})
 target_link_libraries(rtgen_unit_tests PRIVATE rtgen_test_support GTest::gtest_main)
 target_compile_options(rtgen_unit_tests PRIVATE ${RTGEN_GENERATOR_WARNINGS})
 target_compile_definitions(rtgen_unit_tests PRIVATE RTGEN_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/unit_tmp")
-gtest_discover_tests(rtgen_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+gtest_discover_tests(rtgen_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS unit)
 
 add_executable(rtgen_e2e_tests e2e/broken_plans_test.cpp)
 target_link_libraries(rtgen_e2e_tests PRIVATE rtgen_test_support GTest::gtest_main)
@@ -21,7 +21,7 @@ target_compile_definitions(rtgen_e2e_tests PRIVATE
   RTGEN_BINARY="$<TARGET_FILE:rtgen>"
   RTGEN_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/e2e_tmp")
 add_dependencies(rtgen_e2e_tests rtgen)
-gtest_discover_tests(rtgen_e2e_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(rtgen_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e)
 
 # Fuzz targets: with RTGEN_FUZZ (clang) they are libFuzzer binaries (scripts/fuzz.sh);
 # otherwise they link a replay main and CTest replays the seed corpus.
@@ -54,6 +54,12 @@ if(NOT RTGEN_FUZZ)
     add_test(NAME fuzz_replay.cell_layout
              COMMAND cell_layout_fuzz ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/cell ${PROJECT_SOURCE_DIR}/hil_sim/cells)
   endif()
+  # Labels select test groups: scripts/test_sanitize.sh ci runs unit, e2e and fuzz.
+  foreach(replay plan_parser spec_loader trace_reader cell_layout)
+    if(TEST fuzz_replay.${replay})
+      set_tests_properties(fuzz_replay.${replay} PROPERTIES LABELS fuzz)
+    endif()
+  endforeach()
 endif()
 
 # target_runtime: execution machine, scheduler, visceral hold (tests/runtime/).
