@@ -25,9 +25,11 @@ endif()
 # Sanitizer builds (build-sanitize/) instrument every host target; UBSan findings
 # abort (no recovery) so that a test sees them. Commands that compile emitted code
 # with their own flags (the cpp trace engine, the Cortex-M7 cross builds) are not
-# affected: they do not use these options.
+# affected: they do not use these options. UBSan's vptr check is off: it needs
+# the type_info of every polymorphic class, and the embedded code (generated
+# applications, target_runtime) is compiled with -fno-rtti.
 if(RTGEN_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
